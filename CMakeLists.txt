@@ -24,6 +24,10 @@ find_package(CGAL 5.5 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fcl REQUIRED)
+find_package(ompl 1.5 REQUIRED)
+# libompl itself only: it brings its Boost libraries along (OMPL_LIBRARIES also
+# names Boost's development links, which Debian's libompl-dev does not install).
+find_library(TIPPICK_OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIR} NO_DEFAULT_PATH REQUIRED)
 find_path(POLYCLIPPING_INCLUDE_DIR clipper.hpp PATH_SUFFIXES polyclipping REQUIRED)
 find_library(POLYCLIPPING_LIBRARY polyclipping REQUIRED)
 
@@ -44,6 +48,8 @@ add_library(tippick SHARED
   src/planning/analytic_planner.cc
   src/planning/verify.cc
   src/planning/collision.cc
+  src/planning/hybrid_model.cc
+  src/planning/ompl_hybrid.cc
   src/kinematics/dd_arm.cc
   src/trajectory/trajectory.cc
   src/io/yaml_field.cc
@@ -58,9 +64,10 @@ target_include_directories(tippick
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${POLYCLIPPING_INCLUDE_DIR})
+target_include_directories(tippick SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(tippick
   PUBLIC Eigen3::Eigen
-  PRIVATE CGAL::CGAL yaml-cpp nlohmann_json::nlohmann_json ${POLYCLIPPING_LIBRARY} fcl)
+  PRIVATE CGAL::CGAL yaml-cpp nlohmann_json::nlohmann_json ${POLYCLIPPING_LIBRARY} fcl ${TIPPICK_OMPL_LIBRARY})
 target_compile_definitions(tippick PRIVATE
   TIPPICK_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   TIPPICK_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/tippick")

@@ -1,5 +1,6 @@
 // `tippick plan`: plan a pick or a place and write the plan file.
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <optional>
@@ -14,6 +15,7 @@
 #include "tippick/io/scene_file.h"
 #include "tippick/io/svg_render.h"
 #include "tippick/planning/analytic_planner.h"
+#include "tippick/planning/ompl_planner.h"
 
 namespace tippick::cli {
 namespace {
@@ -28,7 +30,7 @@ struct PlanOptions {
   std::optional<int> rest_edge;
   std::string planner = "analytic";
   double time_limit = 10.0;
-  std::uint64_t seed = 0;
+  std::optional<std::uint64_t> seed;
   std::string output;
   std::string svg;
   std::string scene;
@@ -46,11 +48,18 @@ void CheckCoefficient(const std::optional<double>& mu, const char* flag) {
 int RunPlan(const PlanOptions& o) {
   if (o.list_planners) {
     std::cout << "analytic\n";
+    for (const std::string& name : OmplPlannerNames()) std::cout << "ompl:" << name << '\n';
     return kExitOk;
   }
   if (o.object_path.empty()) throw CLI::RequiredError("OBJECT");
-  if (o.planner != "analytic") {
+  const bool analytic = o.planner == "analytic";
+  const std::string ompl_name = o.planner.rfind("ompl:", 0) == 0 ? o.planner.substr(5) : "";
+  const std::vector<std::string>& names = OmplPlannerNames();
+  if (!analytic && std::find(names.begin(), names.end(), ompl_name) == names.end()) {
     throw CLI::ValidationError("--planner", "unknown planner '" + o.planner + "' (see --list-planners)");
+  }
+  if (!(std::isfinite(o.time_limit) && o.time_limit > 0.0)) {
+    throw CLI::ValidationError("--time", "must be a number of seconds > 0");
   }
   if (!o.delta) throw CLI::RequiredError("--delta");
   if (!(std::isfinite(*o.delta) && *o.delta > 0.0)) ThrowInvalidData("--delta must be a finite distance > 0 m");
@@ -78,8 +87,19 @@ int RunPlan(const PlanOptions& o) {
   if (!o.scene.empty()) problem.scene = ReadSceneFile(o.scene);
 
   AnalyticPlanInfo info;
-  Plan plan = PlanAnalytic(problem, AnalyticPlannerOptions{}, &info);
-  plan.seed = o.seed;
+  Plan plan;
+  if (analytic) {
+    plan = PlanAnalytic(problem, AnalyticPlannerOptions{}, &info);
+    plan.seed = o.seed.value_or(0);
+  } else {
+    OmplPlannerOptions options;
+    options.planner = ompl_name;
+    options.time_limit = o.time_limit;
+    options.seed = o.seed.value_or(1);
+    SeedOmplOnce(options.seed);  // before OMPL makes its first generator
+    SetOmplConsole(false);
+    plan = PlanOmpl(problem, options);
+  }
   if (!o.output.empty()) WritePlanFile(plan, o.output);
   if (!o.svg.empty()) WriteSvgFile(RenderStoryboardSvg(plan), o.svg);
 
@@ -119,8 +139,8 @@ void RegisterPlan(CLI::App& app, int& exit_code) {
   c->add_option("--finger-radius", o->finger_radius, "finger radius, m (default 0.004)");
   c->add_option("--rest-edge", o->rest_edge, "resting edge at the start (see inspect)");
   c->add_option("--planner", o->planner, "planner name (see --list-planners)");
-  c->add_option("--time", o->time_limit, "planning time limit, s (for the sampling planners to come; the analytic planner finishes in milliseconds)");
-  c->add_option("--seed", o->seed, "random seed (recorded; the analytic planner is deterministic)");
+  c->add_option("--time", o->time_limit, "planning time limit of an OMPL planner, s (default 10; the search stops at its first plan)");
+  c->add_option("--seed", o->seed, "random seed of an OMPL planner (default 1); recorded for the deterministic analytic planner (default 0)");
   c->add_option("-o,--output", o->output, "plan file to write (JSON)");
   c->add_option("--svg", o->svg, "also write the plan's storyboard (SVG)");
   c->add_option("--scene", o->scene, "scene file: obstacles and the start x (YAML)");

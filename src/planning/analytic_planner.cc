@@ -593,31 +593,6 @@ std::optional<Attempt> RunDirection(const Setup& setup, int rest_i, int rest_j, 
   return std::nullopt;
 }
 
-// The place plan: the pick played backwards, then the fingers let go.
-void ReverseIntoPlace(Plan& plan) {
-  const int nsteps = static_cast<int>(plan.steps.size());
-  std::vector<PlanStep> steps(plan.steps.rbegin(), plan.steps.rend());
-  for (PlanStep& s : steps) {
-    if (s.kind == "approach") s.kind = "release";
-    else if (s.kind == "lift") s.kind = "touchdown";
-    else if (s.kind == "tip") s.direction = s.direction == "ccw" ? "cw" : "ccw";
-    else if (s.kind == "regrasp") std::swap(s.from_edge, s.to_edge);
-  }
-  std::vector<Waypoint> waypoints(plan.waypoints.rbegin(), plan.waypoints.rend());
-  const double total = plan.waypoints.back().t;
-  for (Waypoint& w : waypoints) {
-    w.t = total - w.t;
-    w.step = nsteps - 1 - w.step;
-  }
-  // The last waypoint (the pick's approach) is the release: fingers touch, push nothing.
-  std::vector<PlanContact>& last = waypoints.back().contacts;
-  last.erase(std::remove_if(last.begin(), last.end(),
-                            [](const PlanContact& c) { return c.with != "ground"; }),
-             last.end());
-  plan.steps = std::move(steps);
-  plan.waypoints = std::move(waypoints);
-}
-
 // Between the two directions: squeeze-free first, then the lift deeper in the friction
 // cone, then the antipodal pair's margin, then fewer regrasps.
 bool Preferred(const Attempt& a, const Attempt& b) {

@@ -1,12 +1,38 @@
 #include "tippick/planning/plan.h"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace tippick {
 
 Vec2 ToWorld(const Vec3& pose, const Vec2& p_B) {
   const double c = std::cos(pose.z()), s = std::sin(pose.z());
   return Vec2(c * p_B.x() - s * p_B.y() + pose.x(), s * p_B.x() + c * p_B.y() + pose.y());
+}
+
+void ReverseIntoPlace(Plan& plan) {
+  const int nsteps = static_cast<int>(plan.steps.size());
+  std::vector<PlanStep> steps(plan.steps.rbegin(), plan.steps.rend());
+  for (PlanStep& s : steps) {
+    if (s.kind == "approach") s.kind = "release";
+    else if (s.kind == "lift") s.kind = "touchdown";
+    else if (s.kind == "tip") s.direction = s.direction == "ccw" ? "cw" : "ccw";
+    else if (s.kind == "regrasp") std::swap(s.from_edge, s.to_edge);
+  }
+  std::vector<Waypoint> waypoints(plan.waypoints.rbegin(), plan.waypoints.rend());
+  const double total = plan.waypoints.empty() ? 0.0 : plan.waypoints.back().t;
+  for (Waypoint& w : waypoints) {
+    w.t = total - w.t;
+    w.step = nsteps - 1 - w.step;
+  }
+  if (!waypoints.empty()) {
+    std::vector<PlanContact>& last = waypoints.back().contacts;
+    last.erase(std::remove_if(last.begin(), last.end(), [](const PlanContact& c) { return c.with != "ground"; }),
+               last.end());
+  }
+  plan.steps = std::move(steps);
+  plan.waypoints = std::move(waypoints);
 }
 
 }  // namespace tippick

@@ -60,6 +60,12 @@ struct Plan {
   std::vector<Waypoint> waypoints;
 };
 
+/// Turns a solved pick into the place it implies: the pick played backwards (approach
+/// becomes release, lift becomes touchdown, tip directions and regrasp edges swap,
+/// times and step indices run the other way), and the last waypoint lets go: only
+/// the ground touches the object there.
+void ReverseIntoPlace(Plan& plan);
+
 /// World position of body point p_B at pose (x, y, theta).
 Vec2 ToWorld(const Vec3& pose, const Vec2& p_B);
 

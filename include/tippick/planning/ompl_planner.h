@@ -1,0 +1,55 @@
+#pragma once
+/// Sampling-based search over the hybrid state space with OMPL's control planners
+/// (docs/planner.md, "OMPL hybrid search"). No OMPL type appears here.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "tippick/planning/hybrid_model.h"
+#include "tippick/planning/plan.h"
+#include "tippick/planning/problem.h"
+
+namespace tippick {
+
+/// Settings of an OMPL search.
+struct OmplPlannerOptions {
+  std::string planner = "RRT";  ///< one of OmplPlannerNames(), without the "ompl:" prefix
+  double time_limit = 10.0;     ///< s; the search stops at its first solution or here
+  std::uint64_t seed = 1;       ///< every random choice of the search derives from it
+  bool simplify = true;         ///< drop operations the plan does not need (deterministic)
+  hybrid::ModelOptions model;
+};
+
+/// What the search did, for reports and benchmarks.
+struct OmplPlanInfo {
+  double search_time_s = 0.0;  ///< time inside the OMPL planner
+  int operations = 0;          ///< atomic operations of the plan, after simplification
+  int operations_found = 0;    ///< before simplification
+  int regrasps = 0;
+  double min_margin = 0.0;     ///< smallest certifying equilibrium margin over the plan, m
+};
+
+/// The OMPL control planners tippick offers: RRT, KPIECE1, EST, PDST, SST.
+const std::vector<std::string>& OmplPlannerNames();
+
+/// Searches for a pick (or a place: the pick reversed) and returns it as a dense,
+/// verified Plan with planner "ompl:NAME"; status "timeout" when nothing was found in
+/// time, "infeasible" when no start is possible. The same problem, options and seed
+/// give the same plan, byte for byte apart from planning_time_s, also when called
+/// repeatedly in one process. Throws InputError for an invalid problem or an
+/// unknown planner name.
+Plan PlanOmpl(const PlanningProblem& problem, const OmplPlannerOptions& options = {},
+              OmplPlanInfo* info = nullptr);
+
+/// Seeds OMPL's process-wide generator (ompl::RNG::setSeed). Effective only before
+/// OMPL creates its first random generator; later calls do nothing. PlanOmpl does not
+/// need it (it seeds every generator it uses), but code that adds its own OMPL
+/// objects should call it first thing.
+void SeedOmplOnce(std::uint64_t seed);
+
+/// OMPL's console messages: with `informative`, OMPL's default (info and up);
+/// without, warnings and errors only (what the command line uses).
+void SetOmplConsole(bool informative);
+
+}  // namespace tippick

@@ -1,0 +1,640 @@
+// The hybrid quasistatic model of the OMPL search (see hybrid_model.h and
+// docs/planner.md). Equilibrium criteria are the analytic planner's, so both planners
+// certify the same way:
+//   resting (no grasp): the ground alone;
+//   tipping, and at a regrasp's landing: ground + ONE finger with friction (the arm
+//            may press the object onto the ground; the fingers never squeeze it);
+//   during a regrasp: ground + the finger that stays, with friction;
+//   lifted:  the finger under the object with friction, its normal within a fraction
+//            of its friction cone from the vertical, the other finger frictionless.
+
+#include "tippick/planning/hybrid_model.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "tippick/errors.h"
+#include "tippick/mechanics/antipodal.h"
+#include "tippick/mechanics/equilibrium.h"
+
+namespace tippick::hybrid {
+namespace {
+
+constexpr double kOnGround = 1e-9;     // m: a vertex this close to y = 0 touches
+constexpr double kMarginTol = 1e-9;    // m: equilibrium margin that still counts
+constexpr double kSame = 1e-9;         // m: two boundary points this close are one
+constexpr double kAngularSpeed = 0.5;  // rad/s, nominal, for waypoint times
+constexpr double kLinearSpeed = 0.02;  // m/s, nominal, for waypoint times
+
+double Wrap(double a) {
+  while (a > kPi) a -= 2 * kPi;
+  while (a <= -kPi) a += 2 * kPi;
+  return a;
+}
+
+double Angle(const Vec2& v) { return std::atan2(v.y(), v.x()); }
+
+State Broken(const State& s) {
+  State out = s;
+  out.grasp = kBroken;
+  return out;
+}
+
+// Which contacts a recorded waypoint lists.
+enum class Phase { kResting, kBoth, kOnlyFinger1, kOnlyFinger2, kLifted };
+
+}  // namespace
+
+const char* ToString(Action action) {
+  switch (action) {
+    case Action::kApproach: return "approach";
+    case Action::kTip: return "tip";
+    case Action::kRegraspAbout1: return "regrasp about finger 1";
+    case Action::kRegraspAbout2: return "regrasp about finger 2";
+    case Action::kLift: return "lift";
+  }
+  return "?";
+}
+
+struct Model::Impl {
+  /// A point on the boundary: body frame, edge, arc length from vertex 0.
+  struct BoundaryPoint {
+    Vec2 p_B = Vec2::Zero();
+    int edge = 0;
+    double s = 0.0;
+    bool usable = false;  ///< at least ContactInset from both ends of its edge
+  };
+
+  /// Both fingers of a grasped state, body frame.
+  struct Fingers {
+    BoundaryPoint f1, f2;
+  };
+
+  Impl(const PlanningProblem& p, const ModelOptions& o)
+      : problem(p), options(o), poly(p.object.polygon), com_B(p.object.com), n(poly.size()),
+        world(p.scene), obstacles(world.obstacle_count() > 0) {
+    cumulative.push_back(0.0);
+    for (int i = 0; i < n; ++i) cumulative.push_back(cumulative.back() + poly.EdgeLength(i));
+    perimeter = cumulative.back();
+    alpha = std::atan(p.mu_finger);
+  }
+
+  PlanningProblem problem;
+  ModelOptions options;
+  Polygon poly;
+  Vec2 com_B;
+  int n;
+  std::vector<double> cumulative;  // arc length at vertex i, i = 0..n
+  double perimeter = 0.0;
+  double alpha = 0.0;              // half-angle of the finger friction cone
+  CollisionWorld world;
+  bool obstacles;
+
+  // --- geometry of states ---------------------------------------------------------
+
+  BoundaryPoint Point(int edge, double t) const {
+    const double len = poly.EdgeLength(edge);
+    const double inset = ContactInset(len);
+    BoundaryPoint b;
+    b.edge = edge;
+    b.p_B = poly.vertex(edge) + t * (poly.vertex(edge + 1) - poly.vertex(edge));
+    b.s = cumulative[static_cast<std::size_t>(edge)] + t * len;
+    b.usable = t * len >= inset - 1e-12 && (1 - t) * len >= inset - 1e-12;
+    return b;
+  }
+
+  BoundaryPoint AtArc(double u) const {
+    u = std::fmod(u, perimeter);
+    if (u < 0) u += perimeter;
+    const auto it = std::upper_bound(cumulative.begin(), cumulative.end(), u);
+    const int edge = std::clamp(static_cast<int>(it - cumulative.begin()) - 1, 0, n - 1);
+    const double len = poly.EdgeLength(edge);
+    return Point(edge, std::clamp((u - cumulative[static_cast<std::size_t>(edge)]) / len, 0.0, 1.0));
+  }
+
+  // Boundary points at distance delta from c_B, in boundary order after arc length u.
+  std::vector<BoundaryPoint> Circle(const Vec2& c_B, double u) const {
+    const double r = problem.gripper.delta;
+    std::vector<BoundaryPoint> hits;
+    for (int i = 0; i < n; ++i) {
+      const Vec2 a = poly.vertex(i), d = poly.vertex(i + 1) - a;
+      // |a + t d - c| = r  ->  t^2 |d|^2 + 2 t d.(a - c) + |a - c|^2 - r^2 = 0
+      const double qa = d.squaredNorm(), qb = 2 * d.dot(a - c_B), qc = (a - c_B).squaredNorm() - r * r;
+      const double disc = qb * qb - 4 * qa * qc;
+      if (disc < 0) continue;
+      for (const double sign : {-1.0, 1.0}) {
+        const double t = (-qb + sign * std::sqrt(disc)) / (2 * qa);
+        if (t < -1e-12 || t > 1 + 1e-12) continue;
+        const BoundaryPoint b = Point(i, std::clamp(t, 0.0, 1.0));
+        const bool seen = std::any_of(hits.begin(), hits.end(),
+                                      [&](const BoundaryPoint& h) { return (h.p_B - b.p_B).norm() < kSame; });
+        if (!seen) hits.push_back(b);
+      }
+    }
+    auto after = [&](const BoundaryPoint& b) {
+      const double d = std::fmod(b.s - u + perimeter, perimeter);
+      return d < 0 ? d + perimeter : d;
+    };
+    std::stable_sort(hits.begin(), hits.end(),
+                     [&](const BoundaryPoint& x, const BoundaryPoint& y) { return after(x) < after(y); });
+    return hits;
+  }
+
+  std::optional<Fingers> FingersOf(const State& s) const {
+    if (s.grasp < 0 || s.grasp >= kMaxModes) return std::nullopt;
+    const BoundaryPoint f1 = AtArc(s.u);
+    const std::vector<BoundaryPoint> modes = Circle(f1.p_B, f1.s);
+    if (s.grasp >= static_cast<int>(modes.size())) return std::nullopt;
+    return Fingers{f1, modes[static_cast<std::size_t>(s.grasp)]};
+  }
+
+  Vec3 Pose(const State& s) const {
+    const int v = s.pivot % n;
+    const Vec2 p = Rotate(s.theta, poly.vertex(v));
+    const double lift = s.pivot >= n ? options.lift_height : 0.0;
+    return Vec3(s.x - p.x(), -p.y() + lift, s.theta);
+  }
+
+  std::vector<Vec2> VerticesW(const Vec3& pose) const {
+    const double c = std::cos(pose.z()), si = std::sin(pose.z());
+    std::vector<Vec2> out;
+    out.reserve(static_cast<std::size_t>(n));
+    for (const Vec2& p : poly.vertices()) {
+      out.emplace_back(c * p.x() - si * p.y() + pose.x(), si * p.x() + c * p.y() + pose.y());
+    }
+    return out;
+  }
+
+  // --- mechanics --------------------------------------------------------------------
+
+  std::vector<Contact> GroundContacts(const std::vector<Vec2>& vertices_W) const {
+    std::vector<Contact> out;
+    for (const Vec2& v : vertices_W) {
+      if (v.y() <= kOnGround) out.push_back(Contact{Vec2(v.x(), 0.0), Vec2(0, 1), problem.mu_ground});
+    }
+    return out;
+  }
+
+  Contact FingerContact(const BoundaryPoint& f, const Vec3& pose, double mu) const {
+    return Contact{ToWorld(pose, f.p_B), Rotate(pose.z(), poly.InwardNormal(f.edge)), mu};
+  }
+
+  double Margin(const std::vector<Contact>& contacts, const Vec3& pose) const {
+    return CheckEquilibrium(contacts, problem.object.mass, ToWorld(pose, com_B), problem.gravity).margin;
+  }
+
+  double WithOneFinger(const std::vector<Contact>& ground, const BoundaryPoint& f, const Vec3& pose) const {
+    std::vector<Contact> contacts = ground;
+    contacts.push_back(FingerContact(f, pose, problem.mu_finger));
+    return Margin(contacts, pose);
+  }
+
+  double TipMargin(const std::vector<Contact>& ground, const Fingers& f, const Vec3& pose) const {
+    return std::max(WithOneFinger(ground, f.f1, pose), WithOneFinger(ground, f.f2, pose));
+  }
+
+  double Tilt(const BoundaryPoint& f, const Vec3& pose) const {
+    return std::abs(Wrap(Angle(Rotate(pose.z(), poly.InwardNormal(f.edge))) - kPi / 2));
+  }
+
+  double LiftMargin(const Fingers& f, const Vec3& pose) const {
+    double best = -INFINITY;
+    const double max_tilt = options.lift_cone_fraction * alpha + 1e-12;
+    for (int under = 0; under < 2; ++under) {
+      const BoundaryPoint& a = under == 0 ? f.f1 : f.f2;
+      const BoundaryPoint& b = under == 0 ? f.f2 : f.f1;
+      if (Tilt(a, pose) > max_tilt) continue;
+      best = std::max(best, Margin({FingerContact(a, pose, problem.mu_finger), FingerContact(b, pose, 0.0)}, pose));
+    }
+    return best;
+  }
+
+  bool AboveGround(const Vec2& finger_W) const { return finger_W.y() >= problem.gripper.finger_radius - 1e-12; }
+
+  // Object, fingers and gripper body against the obstacles (only with obstacles,
+  // as in the analytic planner).
+  bool Collides(const Vec3& pose, const Vec2& f1_W, const Vec2& f2_W, bool with_object = true) const {
+    if (!obstacles) return false;
+    const double r = problem.gripper.finger_radius;
+    if (with_object && world.ObjectCollides(poly, pose)) return true;
+    if (world.FingerCollides(f1_W, r) || world.FingerCollides(f2_W, r)) return true;
+    return world.GripperBodyCollides({f1_W, f2_W}, ToWorld(pose, com_B), r, problem.gripper_body);
+  }
+
+  // The certifying margin of a grasped state, or -infinity when a geometric
+  // condition fails.
+  double GraspedMargin(const State& s, const Fingers& f) const {
+    if (!f.f1.usable || !f.f2.usable) return -INFINITY;
+    const Vec3 pose = Pose(s);
+    const Vec2 f1_W = ToWorld(pose, f.f1.p_B), f2_W = ToWorld(pose, f.f2.p_B);
+    if (!AboveGround(f1_W) || !AboveGround(f2_W)) return -INFINITY;
+    const std::vector<Vec2> vertices = VerticesW(pose);
+    for (const Vec2& v : vertices) {
+      if (v.y() < -kOnGround) return -INFINITY;
+    }
+    const double margin = s.pivot >= n ? LiftMargin(f, pose) : TipMargin(GroundContacts(vertices), f, pose);
+    if (margin < -kMarginTol) return margin;
+    if (Collides(pose, f1_W, f2_W)) return -INFINITY;
+    return margin;
+  }
+
+  bool IsValid(const State& s) const {
+    if (s.grasp == kBroken || s.pivot < 0 || s.pivot >= 2 * n) return false;
+    if (s.grasp == kNoGrasp) {
+      if (s.pivot >= n) return false;
+      const Vec3 pose = Pose(s);
+      const std::vector<Vec2> vertices = VerticesW(pose);
+      for (const Vec2& v : vertices) {
+        if (v.y() < -kOnGround) return false;
+      }
+      if (Margin(GroundContacts(vertices), pose) < -kMarginTol) return false;
+      return !(obstacles && world.ObjectCollides(poly, pose));
+    }
+    const std::optional<Fingers> f = FingersOf(s);
+    return f && GraspedMargin(s, *f) >= -kMarginTol;
+  }
+
+  // --- recording --------------------------------------------------------------------
+
+  void AddStep(Trace* trace, const PlanStep& step) const {
+    if (trace) trace->steps.push_back(step);
+  }
+
+  void Record(Trace* trace, const Vec3& pose, const Fingers& f, const Vec2& f1_W, const Vec2& f2_W, Phase phase,
+              double margin) const {
+    if (!trace) return;
+    Waypoint w;
+    w.step = static_cast<int>(trace->steps.size()) - 1;
+    w.object_pose = pose;
+    w.fingers = {f1_W, f2_W};
+    if (phase != Phase::kLifted) {
+      for (const Contact& c : GroundContacts(VerticesW(pose))) {
+        w.contacts.push_back(PlanContact{"ground", c.p_W, c.n_W, c.mu});
+      }
+    }
+    if (phase != Phase::kOnlyFinger2 && phase != Phase::kResting) {
+      const Contact c = FingerContact(f.f1, pose, problem.mu_finger);
+      w.contacts.push_back(PlanContact{"finger1", f1_W, c.n_W, c.mu});
+    }
+    if (phase != Phase::kOnlyFinger1 && phase != Phase::kResting) {
+      const Contact c = FingerContact(f.f2, pose, problem.mu_finger);
+      w.contacts.push_back(PlanContact{"finger2", f2_W, c.n_W, c.mu});
+    }
+    if (!trace->waypoints.empty()) {
+      const Waypoint& p = trace->waypoints.back();
+      const double rotation = std::abs(w.object_pose.z() - p.object_pose.z());
+      double travel = (w.object_pose.head<2>() - p.object_pose.head<2>()).norm();
+      for (int i = 0; i < 2; ++i) travel = std::max(travel, (w.fingers[i] - p.fingers[i]).norm());
+      w.t = p.t + std::max(rotation / kAngularSpeed, travel / kLinearSpeed);
+    }
+    trace->min_margin = std::min(trace->min_margin, margin);
+    trace->waypoints.push_back(w);
+  }
+
+  void RecordAt(Trace* trace, const State& s, const Fingers& f, Phase phase, double margin) const {
+    if (!trace) return;
+    const Vec3 pose = Pose(s);
+    Record(trace, pose, f, ToWorld(pose, f.f1.p_B), ToWorld(pose, f.f2.p_B), phase, margin);
+  }
+
+  // --- operations -------------------------------------------------------------------
+
+  State Approach(const State& s, const Control& c, Trace* trace) const {
+    if (s.grasp != kNoGrasp || s.pivot >= n) return Broken(s);
+    State out = s;
+    out.u = std::clamp((c.a + 1) / 2, 0.0, 1.0) * perimeter;
+    if (out.u >= perimeter) out.u = 0.0;
+    const BoundaryPoint f1 = AtArc(out.u);
+    const int modes = static_cast<int>(Circle(f1.p_B, f1.s).size());
+    if (modes == 0) return Broken(s);
+    out.grasp = std::min({modes - 1, kMaxModes - 1, static_cast<int>(std::floor((c.b + 1) / 2 * modes))});
+    const std::optional<Fingers> f = FingersOf(out);
+    if (!f) return Broken(s);
+    const double margin = GraspedMargin(out, *f);
+    if (margin < -kMarginTol) return Broken(s);
+    PlanStep step;
+    step.kind = "approach";
+    AddStep(trace, step);
+    RecordAt(trace, out, *f, Phase::kBoth, margin);
+    return out;
+  }
+
+  // Largest rotation about pivot_W that keeps the object's origin and the fingers
+  // within max_travel.
+  double MaxIncrement(const Vec3& pose, const Vec2& pivot_W, const Vec2& f1_W, const Vec2& f2_W) const {
+    double radius = (pose.head<2>() - pivot_W).norm();
+    radius = std::max({radius, (f1_W - pivot_W).norm(), (f2_W - pivot_W).norm()});
+    double phi = options.max_rotation;
+    if (radius > 0) phi = std::min(phi, options.max_travel / radius);
+    return phi;
+  }
+
+  // Rotation (rad, >= 0) in direction dir about pivot p until another vertex lands.
+  double SwitchAngle(const std::vector<Vec2>& vertices, int p, double dir, int* landing) const {
+    double best = INFINITY;
+    const Vec2 pivot_W = vertices[static_cast<std::size_t>(p)];
+    for (int i = 0; i < n; ++i) {
+      if (i == p) continue;
+      const Vec2 d = vertices[static_cast<std::size_t>(i)] - pivot_W;
+      if (d.norm() < 1e-12) continue;
+      const double up = std::atan2(std::max(d.y(), 0.0), d.x());  // in [0, pi]
+      const double phi = dir > 0 ? kPi - up : up;
+      if (phi > 1e-12 && phi < best) {
+        best = phi;
+        *landing = i;
+      }
+    }
+    return best;
+  }
+
+  State Tip(const State& s, const Control& c, Trace* trace) const {
+    if (s.grasp >= kMaxModes || s.pivot >= n) return Broken(s);
+    const double total = std::abs(c.a) * options.max_tip;
+    if (!(total > 1e-6)) return Broken(s);
+    const double dir = c.a > 0 ? 1.0 : -1.0;
+    const std::optional<Fingers> f = FingersOf(s);
+    if (!f) return Broken(s);
+    // The pivot: the ground vertex on the side the object turns towards.
+    State cur = s;
+    {
+      const std::vector<Vec2> vertices = VerticesW(Pose(s));
+      int pivot = s.pivot;
+      for (int i = 0; i < n; ++i) {
+        const Vec2& v = vertices[static_cast<std::size_t>(i)];
+        if (v.y() > kOnGround) continue;
+        const double x_best = vertices[static_cast<std::size_t>(pivot)].x();
+        if ((dir > 0 && v.x() < x_best) || (dir < 0 && v.x() > x_best)) pivot = i;
+      }
+      cur.pivot = pivot;
+      cur.x = vertices[static_cast<std::size_t>(pivot)].x();
+    }
+    double turned = 0.0;
+    while (turned < total - 1e-12) {
+      const Vec3 pose = Pose(cur);
+      const std::vector<Vec2> vertices = VerticesW(pose);
+      const Vec2 pivot_W(cur.x, 0.0);
+      int landing = -1;
+      const double to_switch = SwitchAngle(vertices, cur.pivot, dir, &landing);
+      double phi = std::min(total - turned,
+                            MaxIncrement(pose, pivot_W, ToWorld(pose, f->f1.p_B), ToWorld(pose, f->f2.p_B)));
+      const bool switching = to_switch <= phi;
+      if (switching) phi = to_switch;
+      State next = cur;
+      next.theta = cur.theta + dir * phi;  // unwrapped: waypoints turn continuously
+      const Vec3 next_pose = Pose(next);
+      const std::vector<Vec2> next_vertices = VerticesW(next_pose);
+      if (switching) {
+        next.pivot = landing;
+        next.x = next_vertices[static_cast<std::size_t>(landing)].x();
+      }
+      const double margin = GraspedMargin(next, *f);
+      if (margin < -kMarginTol) return Broken(s);
+      if (trace) {
+        // Type I while the CoM is right of the pivot, Type II once it is left.
+        const bool com_right = ToWorld(next_pose, com_B).x() > pivot_W.x();
+        const char* type = com_right ? "I" : "II";
+        const char* direction = dir > 0 ? "ccw" : "cw";
+        const PlanStep* last = trace->steps.empty() ? nullptr : &trace->steps.back();
+        if (!last || last->kind != "tip" || last->pivot != cur.pivot || last->direction != direction ||
+            last->type != type) {
+          PlanStep step;
+          step.kind = "tip";
+          step.type = type;
+          step.pivot = cur.pivot;
+          step.direction = direction;
+          step.pole = pivot_W;
+          AddStep(trace, step);
+        }
+        RecordAt(trace, next, *f, Phase::kBoth, margin);
+      }
+      turned += phi;
+      cur = next;
+      if (switching) break;  // the operation ends where the pivot switches
+    }
+    return cur;
+  }
+
+  // A boundary point the moving finger reaches, swinging about the staying one.
+  struct Landing {
+    BoundaryPoint point;
+    double swing = 0.0;  ///< signed angle about the staying finger, rad
+  };
+
+  std::optional<Landing> SwingTarget(const BoundaryPoint& stay, const BoundaryPoint& move, double dir) const {
+    const double start = Angle(move.p_B - stay.p_B);
+    const BoundaryPoint* next = nullptr;
+    double next_turn = INFINITY;
+    const std::vector<BoundaryPoint> hits = Circle(stay.p_B, stay.s);
+    for (const BoundaryPoint& h : hits) {
+      const double offset = Wrap(Angle(h.p_B - stay.p_B) - start);
+      if (std::abs(offset) < 1e-9) continue;  // the moving finger itself
+      double turn = dir * offset;
+      if (turn <= 0) turn += 2 * kPi;
+      if (turn < next_turn) {
+        next_turn = turn;
+        next = &h;
+      }
+    }
+    if (!next || !next->usable) return std::nullopt;
+    return Landing{*next, dir * next_turn};
+  }
+
+  State Regrasp(const State& s, const Control& c, bool about_finger1, Trace* trace) const {
+    if (s.grasp >= kMaxModes || s.pivot >= n) return Broken(s);
+    const std::optional<Fingers> f = FingersOf(s);
+    if (!f) return Broken(s);
+    const BoundaryPoint& stay = about_finger1 ? f->f1 : f->f2;
+    const BoundaryPoint& move = about_finger1 ? f->f2 : f->f1;
+    const Vec3 pose = Pose(s);
+    const std::vector<Contact> ground = GroundContacts(VerticesW(pose));
+    const double hold = WithOneFinger(ground, stay, pose);  // while the other finger is off
+    if (hold < -kMarginTol) return Broken(s);
+    const std::optional<Landing> landing = SwingTarget(stay, move, c.a >= 0 ? 1.0 : -1.0);
+    if (!landing) return Broken(s);
+
+    // The new state, and the landing certified like any tipping state.
+    State out = s;
+    if (about_finger1) {
+      const std::vector<BoundaryPoint> modes = Circle(stay.p_B, stay.s);
+      out.grasp = kBroken;
+      for (std::size_t k = 0; k < modes.size() && k < static_cast<std::size_t>(kMaxModes); ++k) {
+        if ((modes[k].p_B - landing->point.p_B).norm() < kSame) out.grasp = static_cast<int>(k);
+      }
+    } else {
+      out.u = landing->point.s;
+      const std::vector<BoundaryPoint> modes = Circle(landing->point.p_B, landing->point.s);
+      out.grasp = kBroken;
+      for (std::size_t k = 0; k < modes.size() && k < static_cast<std::size_t>(kMaxModes); ++k) {
+        if ((modes[k].p_B - stay.p_B).norm() < 1e-8) out.grasp = static_cast<int>(k);
+      }
+    }
+    if (out.grasp == kBroken) return Broken(s);
+    const std::optional<Fingers> g = FingersOf(out);
+    if (!g) return Broken(s);
+    const double landed = GraspedMargin(out, *g);
+    if (landed < -kMarginTol) return Broken(s);
+
+    // The swing: the moving finger outside the object and above the ground, the
+    // gripper clear of obstacles, sampled finely (at most 0.005 rad apart).
+    const double per = std::min(options.max_rotation, options.max_travel / problem.gripper.delta);
+    const int record_n = std::max(1, static_cast<int>(std::ceil(std::abs(landing->swing) / per)));
+    const int check_n = std::max(8, static_cast<int>(std::ceil(std::abs(landing->swing) / 0.005)));
+    const double start = Angle(move.p_B - stay.p_B);
+    const Vec2 stay_W = ToWorld(pose, stay.p_B);
+    for (int k = 1; k < check_n; ++k) {
+      const double a = start + landing->swing * k / check_n;
+      const Vec2 p_B = stay.p_B + problem.gripper.delta * Vec2(std::cos(a), std::sin(a));
+      if (poly.ContainsStrictly(p_B, 0.0)) return Broken(s);
+      const Vec2 p_W = ToWorld(pose, p_B);
+      if (!AboveGround(p_W)) return Broken(s);
+      if (obstacles && (about_finger1 ? Collides(pose, stay_W, p_W, false) : Collides(pose, p_W, stay_W, false))) {
+        return Broken(s);
+      }
+    }
+    if (trace) {
+      PlanStep step;
+      step.kind = "regrasp";
+      step.about = about_finger1 ? "finger1" : "finger2";
+      step.from_edge = move.edge;
+      step.to_edge = landing->point.edge;
+      AddStep(trace, step);
+      for (int k = 1; k < record_n; ++k) {
+        const double a = start + landing->swing * k / record_n;
+        const Vec2 p_W = ToWorld(pose, stay.p_B + problem.gripper.delta * Vec2(std::cos(a), std::sin(a)));
+        if (about_finger1) {
+          Record(trace, pose, *f, stay_W, p_W, Phase::kOnlyFinger1, hold);
+        } else {
+          Record(trace, pose, *f, p_W, stay_W, Phase::kOnlyFinger2, hold);
+        }
+      }
+      RecordAt(trace, out, *g, Phase::kBoth, landed);
+      ++trace->regrasps;
+    }
+    return out;
+  }
+
+  State Lift(const State& s, Trace* trace) const {
+    if (s.grasp >= kMaxModes || s.pivot >= n) return Broken(s);
+    const std::optional<Fingers> f = FingersOf(s);
+    if (!f) return Broken(s);
+    State out = s;
+    out.pivot = s.pivot + n;
+    const double margin = GraspedMargin(out, *f);  // the lift criterion at the top
+    if (margin < -kMarginTol) return Broken(s);
+    const Vec3 base = Pose(s);
+    const int steps = std::max(1, static_cast<int>(std::ceil(options.lift_height / options.max_travel)));
+    if (trace) {
+      PlanStep step;
+      step.kind = "lift";
+      AddStep(trace, step);
+    }
+    for (int k = 1; k <= steps; ++k) {
+      const Vec3 pose = base + Vec3(0, options.lift_height * k / steps, 0);
+      const Vec2 f1_W = ToWorld(pose, f->f1.p_B), f2_W = ToWorld(pose, f->f2.p_B);
+      if (Collides(pose, f1_W, f2_W)) return Broken(s);
+      Record(trace, k == steps ? Pose(out) : pose, *f, f1_W, f2_W, Phase::kLifted, margin);
+    }
+    return out;
+  }
+};
+
+Model::Model(const PlanningProblem& problem, const ModelOptions& options) {
+  const PlanningProblem& p = problem;
+  if (!(std::isfinite(p.gripper.delta) && p.gripper.delta > 0)) ThrowInvalidData("delta must be a finite distance > 0 m");
+  if (!(std::isfinite(p.gripper.finger_radius) && p.gripper.finger_radius >= 0)) {
+    ThrowInvalidData("finger radius must be >= 0 m");
+  }
+  if (!(std::isfinite(p.mu_ground) && p.mu_ground >= 0)) ThrowInvalidData("ground friction must be >= 0");
+  if (!(std::isfinite(p.mu_finger) && p.mu_finger >= 0)) ThrowInvalidData("finger friction must be >= 0");
+  if (!(std::isfinite(p.gravity) && p.gravity > 0)) ThrowInvalidData("gravity must be > 0");
+  if (!std::isfinite(p.scene.start_x)) ThrowInvalidData("start x must be finite");
+  if (p.task != "pick" && p.task != "place") ThrowInvalidData("task must be pick or place");
+  impl_ = std::make_unique<Impl>(problem, options);
+}
+
+Model::~Model() = default;
+
+const PlanningProblem& Model::problem() const { return impl_->problem; }
+int Model::vertex_count() const { return impl_->n; }
+double Model::perimeter() const { return impl_->perimeter; }
+Vec3 Model::Pose(const State& s) const { return impl_->Pose(s); }
+bool Model::IsValid(const State& s) const { return impl_->IsValid(s); }
+
+std::vector<State> Model::StartStates() const {
+  const Impl& m = *impl_;
+  const std::vector<RestingEdge> resting = StableRestingEdges(m.poly, m.com_B);
+  if (resting.empty()) ThrowInvalidData(m.problem.object.name + ": the object has no stable resting edge");
+  std::vector<RestingEdge> edges;
+  if (m.problem.rest_edge >= 0) {
+    for (const RestingEdge& e : resting) {
+      if (e.index == m.problem.rest_edge) edges.push_back(e);
+    }
+    if (edges.empty()) {
+      ThrowInvalidData("rest edge " + std::to_string(m.problem.rest_edge) + " is not a stable resting edge of " +
+                       m.problem.object.name);
+    }
+  } else {
+    // The object's own bottom first (the edge running most nearly along +x), then
+    // the others, most stable first.
+    std::size_t bottom = 0;
+    double best_cos = -2.0;
+    for (std::size_t k = 0; k < resting.size(); ++k) {
+      const Vec2 d = (m.poly.vertex(resting[k].end_vertex) - m.poly.vertex(resting[k].index)).normalized();
+      if (d.x() > best_cos + 1e-12) {
+        best_cos = d.x();
+        bottom = k;
+      }
+    }
+    edges.push_back(resting[bottom]);
+    std::vector<RestingEdge> others;
+    for (std::size_t k = 0; k < resting.size(); ++k) {
+      if (k != bottom) others.push_back(resting[k]);
+    }
+    std::stable_sort(others.begin(), others.end(),
+                     [](const RestingEdge& a, const RestingEdge& b) { return a.margin > b.margin; });
+    edges.insert(edges.end(), others.begin(), others.end());
+  }
+  std::vector<State> out;
+  for (std::size_t k = 0; k < edges.size(); ++k) {
+    const RestingEdge& e = edges[k];
+    // Hull edge i -> j on the ground (the object above it, so i is its left end),
+    // the CoM at start_x.
+    State s;
+    s.theta = -Angle(m.poly.vertex(e.end_vertex) - m.poly.vertex(e.index));
+    s.pivot = e.index;
+    s.grasp = kNoGrasp;
+    const Vec2 com = Rotate(s.theta, m.com_B - m.poly.vertex(e.index));
+    s.x = m.problem.scene.start_x - com.x();
+    if (m.obstacles) {
+      std::vector<Vec2> at_start = m.VerticesW(m.Pose(s));
+      if (k == 0) {
+        ValidateSceneStart(m.problem.scene, Polygon(at_start));  // the object as placed: bad input
+      } else if (m.world.ObjectCollides(m.poly, m.Pose(s))) {
+        continue;
+      }
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
+double Model::GoalDistance(const State& s) const {
+  if (IsLifted(s)) return 0.0;
+  const std::optional<Impl::Fingers> f = impl_->FingersOf(s);
+  if (!f) return 1.0 + kPi;
+  const Vec3 pose = Pose(s);
+  return std::min(impl_->Tilt(f->f1, pose), impl_->Tilt(f->f2, pose));
+}
+
+State Model::Apply(const State& s, const Control& c, Trace* trace) const {
+  switch (c.action) {
+    case Action::kApproach: return impl_->Approach(s, c, trace);
+    case Action::kTip: return impl_->Tip(s, c, trace);
+    case Action::kRegraspAbout1: return impl_->Regrasp(s, c, true, trace);
+    case Action::kRegraspAbout2: return impl_->Regrasp(s, c, false, trace);
+    case Action::kLift: return impl_->Lift(s, trace);
+  }
+  return Broken(s);
+}
+
+}  // namespace tippick::hybrid

@@ -1,0 +1,453 @@
+// OMPL control planners over the hybrid state space (docs/planner.md, "OMPL hybrid
+// search"). Why ompl::control: a motion between two hybrid states is an atomic
+// operation (tip, regrasp, lift) that only a propagator can execute; a geometric
+// planner's straight-line interpolation between two sampled states is almost never
+// such an operation.
+//
+// State space (compound): theta, x, u as 1-D real vector spaces, grasp mode and pivot
+// as DiscreteStateSpace components. Control space (compound): the operation as a
+// DiscreteControlSpace value and two parameters in [-1, 1]. One propagation step runs
+// one operation.
+//
+// Determinism (DESIGN.md's OMPL traps): OMPL seeds every new RNG from one process-wide
+// sequence, and RNG::setSeed works only before the first RNG exists, so a second plan
+// in the same process would differ. Here every generator the search draws from - the
+// state sampler, the control sampler and the planner's own - gets a local seed
+// derived from the plan's seed, and nearest-neighbour queries use the exact linear
+// structure (GNAT picks its pivots with yet another RNG).
+
+#include "ompl_hybrid.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include <CGAL/Random.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/ProjectionEvaluator.h>
+#include <ompl/base/StateSampler.h>
+#include <ompl/base/goals/GoalRegion.h>
+#include <ompl/base/spaces/DiscreteStateSpace.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/control/ControlSampler.h>
+#include <ompl/control/planners/est/EST.h>
+#include <ompl/control/planners/kpiece/KPIECE1.h>
+#include <ompl/control/planners/pdst/PDST.h>
+#include <ompl/control/planners/rrt/RRT.h>
+#include <ompl/control/planners/sst/SST.h>
+#include <ompl/control/spaces/DiscreteControlSpace.h>
+#include <ompl/control/spaces/RealVectorControlSpace.h>
+#include <ompl/datastructures/NearestNeighborsLinear.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "tippick/errors.h"
+#include "tippick/planning/collision.h"
+#include "tippick/planning/verify.h"
+
+namespace ob = ompl::base;
+namespace oc = ompl::control;
+
+namespace tippick::omplx {
+namespace {
+
+using hybrid::Action;
+using hybrid::Control;
+using hybrid::Model;
+using hybrid::State;
+
+std::uint_fast32_t Fold(std::uint64_t seed, std::uint64_t stream) {
+  // SplitMix64 finaliser: well-spread local seeds for the sampler streams.
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * (stream + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return static_cast<std::uint_fast32_t>((z ^ (z >> 31)) & 0xFFFFFFFFu);
+}
+
+double Real(const ob::State* s, int component) {
+  return s->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(component)->values[0];
+}
+double& Real(ob::State* s, int component) {
+  return s->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(component)->values[0];
+}
+int Discrete(const ob::State* s, int component) {
+  return s->as<ob::CompoundState>()->as<ob::DiscreteStateSpace::StateType>(component)->value;
+}
+int& Discrete(ob::State* s, int component) {
+  return s->as<ob::CompoundState>()->as<ob::DiscreteStateSpace::StateType>(component)->value;
+}
+
+State ModelState(const ob::State* s) {
+  State m;
+  m.theta = Real(s, kTheta);
+  m.x = Real(s, kX);
+  m.u = Real(s, kU);
+  m.grasp = Discrete(s, kGrasp);
+  m.pivot = Discrete(s, kPivot);
+  return m;
+}
+
+void WriteState(const State& m, ob::State* s) {
+  Real(s, kTheta) = m.theta;
+  Real(s, kX) = m.x;
+  Real(s, kU) = m.u;
+  Discrete(s, kGrasp) = m.grasp;
+  Discrete(s, kPivot) = m.pivot;
+}
+
+Control ModelControl(const oc::Control* c) {
+  const auto* cc = c->as<oc::CompoundControl>();
+  Control m;
+  m.action = static_cast<Action>(cc->as<oc::DiscreteControlSpace::ControlType>(0)->value);
+  const double* p = cc->as<oc::RealVectorControlSpace::ControlType>(1)->values;
+  m.a = p[0];
+  m.b = p[1];
+  return m;
+}
+
+/// Uniform samples of the whole space, from a seeded generator.
+class HybridSampler : public ob::StateSampler {
+ public:
+  HybridSampler(const ob::StateSpace* space, std::uint_fast32_t seed) : ob::StateSampler(space) {
+    rng_.setLocalSeed(seed);
+  }
+  void sampleUniform(ob::State* s) override {
+    const auto* c = space_->as<ob::CompoundStateSpace>();
+    for (int k : {kTheta, kX, kU}) {
+      const ob::RealVectorBounds& b = c->getSubspace(k)->as<ob::RealVectorStateSpace>()->getBounds();
+      Real(s, k) = rng_.uniformReal(b.low[0], b.high[0]);
+    }
+    for (int k : {kGrasp, kPivot}) {
+      const auto* d = c->getSubspace(k)->as<ob::DiscreteStateSpace>();
+      Discrete(s, k) = rng_.uniformInt(d->getLowerBound(), d->getUpperBound());
+    }
+  }
+  void sampleUniformNear(ob::State* s, const ob::State* near, double distance) override {
+    space_->copyState(s, near);
+    for (int k : {kTheta, kX, kU}) Real(s, k) += rng_.uniformReal(-distance, distance);
+    space_->enforceBounds(s);
+  }
+  void sampleGaussian(ob::State* s, const ob::State* mean, double stddev) override {
+    space_->copyState(s, mean);
+    for (int k : {kTheta, kX, kU}) Real(s, k) += rng_.gaussian(0.0, stddev);
+    space_->enforceBounds(s);
+  }
+};
+
+/// Uniform operations and parameters, from a seeded generator.
+class OperationSampler : public oc::ControlSampler {
+ public:
+  OperationSampler(const oc::ControlSpace* space, std::uint_fast32_t seed) : oc::ControlSampler(space) {
+    rng_.setLocalSeed(seed);
+  }
+  void sample(oc::Control* control) override {
+    auto* cc = control->as<oc::CompoundControl>();
+    cc->as<oc::DiscreteControlSpace::ControlType>(0)->value = rng_.uniformInt(0, hybrid::kActionCount - 1);
+    double* p = cc->as<oc::RealVectorControlSpace::ControlType>(1)->values;
+    p[0] = rng_.uniformReal(-1.0, 1.0);
+    p[1] = rng_.uniformReal(-1.0, 1.0);
+  }
+};
+
+class Propagator : public oc::StatePropagator {
+ public:
+  Propagator(const oc::SpaceInformationPtr& si, const Model& model) : oc::StatePropagator(si), model_(model) {}
+  void propagate(const ob::State* state, const oc::Control* control, double /*duration*/,
+                 ob::State* result) const override {
+    WriteState(model_.Apply(ModelState(state), ModelControl(control)), result);
+  }
+  bool canPropagateBackward() const override { return false; }
+
+ private:
+  const Model& model_;
+};
+
+class Validity : public ob::StateValidityChecker {
+ public:
+  Validity(const ob::SpaceInformationPtr& si, const Model& model) : ob::StateValidityChecker(si), model_(model) {}
+  bool isValid(const ob::State* s) const override {
+    return si_->satisfiesBounds(s) && model_.IsValid(ModelState(s));
+  }
+
+ private:
+  const Model& model_;
+};
+
+/// Lifted states are the goal; elsewhere the distance guides approximate solutions.
+class LiftedGoal : public ob::GoalRegion {
+ public:
+  LiftedGoal(const ob::SpaceInformationPtr& si, const Model& model) : ob::GoalRegion(si), model_(model) {
+    setThreshold(1e-6);  // GoalRegion tests distance < threshold; non-lifted states are >= 0.1 away
+  }
+  double distanceGoal(const ob::State* s) const override {
+    const State m = ModelState(s);
+    return model_.IsLifted(m) && model_.IsValid(m) ? 0.0 : 0.1 + model_.GoalDistance(m);
+  }
+
+ private:
+  const Model& model_;
+};
+
+/// For KPIECE1, EST and PDST: object rotation, finger 1's place (as an angle) and
+/// the grasp mode.
+class HybridProjection : public ob::ProjectionEvaluator {
+ public:
+  HybridProjection(const ob::StateSpace* space, double perimeter) : ob::ProjectionEvaluator(space), perimeter_(perimeter) {}
+  unsigned int getDimension() const override { return 3; }
+  void defaultCellSizes() override { cellSizes_ = {0.2, 0.5, 1.0}; }
+  void project(const ob::State* s, Eigen::Ref<Eigen::VectorXd> out) const override {
+    out[0] = Real(s, kTheta);
+    out[1] = 2 * kPi * Real(s, kU) / perimeter_;
+    out[2] = Discrete(s, kGrasp);
+  }
+
+ private:
+  double perimeter_;
+};
+
+/// An OMPL control planner with its own seeded generator, stopping at its first
+/// exact solution (so the result does not depend on the time limit).
+template <class P>
+class FirstSolution : public P {
+ public:
+  FirstSolution(const oc::SpaceInformationPtr& si, std::uint_fast32_t seed) : P(si) { this->rng_.setLocalSeed(seed); }
+  ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
+    return P::solve(ob::plannerOrTerminationCondition(ptc, ob::exactSolnPlannerTerminationCondition(this->pdef_)));
+  }
+};
+
+std::string Num(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.4g", v);
+  return buffer;
+}
+
+}  // namespace
+
+HybridSetup::HybridSetup(const PlanningProblem& problem, const hybrid::ModelOptions& model_options,
+                         std::uint64_t seed)
+    : model_(std::make_unique<Model>(problem, model_options)), seed_(seed) {
+  CGAL::get_default_random() = CGAL::Random(static_cast<unsigned int>(Fold(seed, 99)));
+  const Model& model = *model_;
+  const std::vector<State> starts = model.StartStates();
+  const int n = model.vertex_count();
+  const double diameter = problem.object.polygon.Diameter();
+  const double reach = 2 * model.perimeter() + diameter;
+
+  auto space = std::make_shared<ob::CompoundStateSpace>();
+  auto add_real = [&](const char* name, double low, double high, double weight) {
+    auto r = std::make_shared<ob::RealVectorStateSpace>(1);
+    r->setBounds(low, high);
+    r->setName(name);
+    space->addSubspace(r, weight);
+  };
+  add_real("theta", -4 * kPi, 4 * kPi, 1.0);
+  add_real("x", problem.scene.start_x - reach, problem.scene.start_x + reach, 2.0 / diameter);
+  add_real("u", 0.0, model.perimeter(), 2 * kPi / model.perimeter());
+  auto grasp = std::make_shared<ob::DiscreteStateSpace>(0, hybrid::kBroken);
+  grasp->setName("grasp");
+  space->addSubspace(grasp, 0.5);
+  auto pivot = std::make_shared<ob::DiscreteStateSpace>(0, 2 * n - 1);
+  pivot->setName("pivot");
+  space->addSubspace(pivot, 0.01);
+  space->lock();
+  auto sampler_streams = std::make_shared<std::uint64_t>(0);
+  space->setStateSamplerAllocator([seed, sampler_streams](const ob::StateSpace* s) -> ob::StateSamplerPtr {
+    return std::make_shared<HybridSampler>(s, Fold(seed, 1000 + (*sampler_streams)++));
+  });
+  space->registerDefaultProjection(std::make_shared<HybridProjection>(space.get(), model.perimeter()));
+
+  auto controls = std::make_shared<oc::CompoundControlSpace>(space);
+  controls->addSubspace(std::make_shared<oc::DiscreteControlSpace>(space, 0, hybrid::kActionCount - 1));
+  auto params = std::make_shared<oc::RealVectorControlSpace>(space, 2);
+  ob::RealVectorBounds unit(2);
+  unit.setLow(-1.0);
+  unit.setHigh(1.0);
+  params->setBounds(unit);
+  controls->addSubspace(params);
+  controls->lock();
+  auto control_streams = std::make_shared<std::uint64_t>(0);
+  controls->setControlSamplerAllocator([seed, control_streams](const oc::ControlSpace* c) -> oc::ControlSamplerPtr {
+    return std::make_shared<OperationSampler>(c, Fold(seed, 2000 + (*control_streams)++));
+  });
+
+  setup_ = std::make_unique<oc::SimpleSetup>(controls);
+  const oc::SpaceInformationPtr& si = setup_->getSpaceInformation();
+  si->setPropagationStepSize(1.0);
+  si->setMinMaxControlDuration(1, 4);
+  setup_->setStateValidityChecker(std::make_shared<Validity>(si, model));
+  setup_->setStatePropagator(std::make_shared<Propagator>(si, model));
+  setup_->setGoal(std::make_shared<LiftedGoal>(si, model));
+  for (const State& s : starts) {
+    ob::ScopedState<> start(space);
+    WriteState(s, start.get());
+    setup_->getProblemDefinition()->addStartState(start);
+  }
+  starts_ = static_cast<int>(starts.size());
+}
+
+HybridSetup::~HybridSetup() = default;
+
+int HybridSetup::start_count() const { return starts_; }
+
+hybrid::State HybridSetup::ToModel(const ob::State* s) const { return ModelState(s); }
+void HybridSetup::FromModel(const hybrid::State& m, ob::State* s) const { WriteState(m, s); }
+
+ob::PlannerPtr HybridSetup::MakePlanner(const std::string& name, std::uint64_t seed) {
+  const oc::SpaceInformationPtr& si = setup_->getSpaceInformation();
+  const std::uint_fast32_t local = Fold(seed, 3000);
+  if (name == "RRT") {
+    auto p = std::make_shared<FirstSolution<oc::RRT>>(si, local);
+    p->setNearestNeighbors<ompl::NearestNeighborsLinear>();
+    return p;
+  }
+  if (name == "SST") {
+    auto p = std::make_shared<FirstSolution<oc::SST>>(si, local);
+    p->setNearestNeighbors<ompl::NearestNeighborsLinear>();
+    return p;
+  }
+  if (name == "KPIECE1") return std::make_shared<FirstSolution<oc::KPIECE1>>(si, local);
+  if (name == "EST") return std::make_shared<FirstSolution<oc::EST>>(si, local);
+  if (name == "PDST") return std::make_shared<FirstSolution<oc::PDST>>(si, local);
+  ThrowInvalidData("unknown planner 'ompl:" + name + "' (see tippick plan --list-planners)");
+}
+
+Plan HybridSetup::BlankPlan(const std::string& planner, std::uint64_t seed) const {
+  const PlanningProblem& p = model_->problem();
+  Plan plan;
+  plan.task = p.task;
+  plan.planner = planner;
+  plan.seed = seed;
+  plan.object_name = p.object.name;
+  plan.polygon = p.object.polygon.vertices();
+  plan.com = p.object.com;
+  plan.mass = p.object.mass;
+  plan.delta = p.gripper.delta;
+  plan.finger_radius = p.gripper.finger_radius;
+  plan.mu_ground = p.mu_ground;
+  plan.mu_finger = p.mu_finger;
+  plan.gravity = p.gravity;
+  return plan;
+}
+
+std::string HybridSetup::ToPlan(const oc::PathControl& path, bool simplify, Plan* plan, OmplPlanInfo* info) const {
+  const Model& model = *model_;
+  const double step = setup_->getSpaceInformation()->getPropagationStepSize();
+  std::vector<Control> ops;
+  for (std::size_t i = 0; i < path.getControlCount(); ++i) {
+    const long steps = std::lround(path.getControlDuration(i) / step);
+    for (long k = 0; k < steps; ++k) ops.push_back(ModelControl(path.getControl(i)));
+  }
+  const State start = ModelState(path.getState(0));
+  // Replays operations from the start; true when every state is valid and the
+  // last one lifted.
+  auto replay = [&](const std::vector<Control>& list, hybrid::Trace* trace) {
+    State s = start;
+    for (const Control& c : list) {
+      s = model.Apply(s, c, trace);
+      if (!model.IsValid(s)) return false;
+    }
+    return model.IsLifted(s);
+  };
+  if (!replay(ops, nullptr)) return "internal error: the search's path does not replay in the model";
+  const int found = static_cast<int>(ops.size());
+  if (simplify) {
+    // Greedy: drop each operation the rest of the plan does not need.
+    for (std::size_t i = 0; i < ops.size();) {
+      std::vector<Control> shorter = ops;
+      shorter.erase(shorter.begin() + static_cast<long>(i));
+      if (replay(shorter, nullptr)) {
+        ops = std::move(shorter);
+      } else {
+        ++i;
+      }
+    }
+  }
+  hybrid::Trace trace;
+  replay(ops, &trace);
+  plan->steps = trace.steps;
+  plan->waypoints = trace.waypoints;
+  if (model.problem().task == "place") ReverseIntoPlace(*plan);
+  const VerifyReport report = VerifyPlan(*plan);
+  if (!report.valid) return "internal error: the plan failed verification: " + report.violation;
+  const PlanningProblem& p = model.problem();
+  const CollisionWorld world(p.scene);
+  if (world.obstacle_count() > 0) {
+    for (std::size_t k = 0; k < plan->waypoints.size(); ++k) {
+      const WaypointCollision hit = world.WaypointCollides(*plan, plan->waypoints[k], p.gripper_body);
+      if (hit) return "internal error: at waypoint " + std::to_string(k) + " the " + hit.Describe();
+    }
+  }
+  if (info) {
+    info->operations = static_cast<int>(ops.size());
+    info->operations_found = found;
+    info->regrasps = trace.regrasps;
+    info->min_margin = trace.min_margin;
+  }
+  return "";
+}
+
+}  // namespace tippick::omplx
+
+namespace tippick {
+
+const std::vector<std::string>& OmplPlannerNames() {
+  static const std::vector<std::string> names{"RRT", "KPIECE1", "EST", "PDST", "SST"};
+  return names;
+}
+
+void SeedOmplOnce(std::uint64_t seed) {
+  static bool seeded = false;
+  if (seeded) return;
+  seeded = true;
+  ompl::RNG::setSeed(omplx::Fold(seed, 0));
+}
+
+void SetOmplConsole(bool informative) {
+  ompl::msg::setLogLevel(informative ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
+}
+
+Plan PlanOmpl(const PlanningProblem& problem, const OmplPlannerOptions& options, OmplPlanInfo* info) {
+  const auto clock_start = std::chrono::steady_clock::now();
+  const std::vector<std::string>& names = OmplPlannerNames();
+  if (std::find(names.begin(), names.end(), options.planner) == names.end()) {
+    ThrowInvalidData("unknown planner 'ompl:" + options.planner + "' (see tippick plan --list-planners)");
+  }
+  if (!(options.time_limit > 0) || !std::isfinite(options.time_limit)) {
+    ThrowInvalidData("the time limit must be a finite number of seconds > 0");
+  }
+  omplx::HybridSetup setup(problem, options.model, options.seed);
+  Plan plan = setup.BlankPlan("ompl:" + options.planner, options.seed);
+  auto finish = [&](Plan& p) {
+    p.planning_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
+    return p;
+  };
+  if (setup.start_count() == 0) {
+    plan.status = "infeasible";
+    plan.reason = "no stable resting edge of the object is clear of the obstacles";
+    return finish(plan);
+  }
+  oc::SimpleSetup& ss = setup.simple_setup();
+  ss.setPlanner(setup.MakePlanner(options.planner, options.seed));
+  ss.setup();
+  const auto search_start = std::chrono::steady_clock::now();
+  ss.solve(options.time_limit);
+  const double search_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - search_start).count();
+  if (info) info->search_time_s = search_time;
+  if (!ss.haveExactSolutionPath()) {
+    plan.status = "timeout";
+    plan.reason = "ompl:" + options.planner + " found no pick in " + omplx::Num(options.time_limit) + " s";
+    return finish(plan);
+  }
+  const std::string failure = setup.ToPlan(ss.getSolutionPath(), options.simplify, &plan, info);
+  if (!failure.empty()) {
+    plan.status = "infeasible";
+    plan.reason = failure;
+    plan.steps.clear();
+    plan.waypoints.clear();
+  }
+  return finish(plan);
+}
+
+}  // namespace tippick
