@@ -471,6 +471,16 @@ struct Model::Impl {
     if (out.grasp == kBroken) return Broken(s);
     const std::optional<Fingers> g = FingersOf(out);
     if (!g) return Broken(s);
+    // Grasp modes are indices into the circle's hits, and a grazing hit can be found
+    // about one centre and missed about the other by rounding: the state must name
+    // the fingers the swing put there, or the operation is refused.
+    {
+      const Vec2 want1 = about_finger1 ? stay.p_B : landing->point.p_B;
+      const Vec2 want2 = about_finger1 ? landing->point.p_B : stay.p_B;
+      if ((g->f1.p_B - want1).norm() > 1e-8 || (g->f2.p_B - want2).norm() > 1e-8) {
+        return Broken(s);
+      }
+    }
     const double landed = GraspedMargin(out, *g);
     if (landed < -kMarginTol) return Broken(s);
 

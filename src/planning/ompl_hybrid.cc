@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <atomic>
 #include <cstdio>
 
 #include <CGAL/Random.h>
@@ -28,6 +29,7 @@
 #include <ompl/base/ProjectionEvaluator.h>
 #include <ompl/base/StateSampler.h>
 #include <ompl/base/goals/GoalRegion.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/DiscreteStateSpace.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/control/ControlSampler.h>
@@ -175,6 +177,8 @@ class Validity : public ob::StateValidityChecker {
 };
 
 /// Lifted states are the goal; elsewhere the distance guides approximate solutions.
+/// Remembers that a planner has reached it (SST, an optimising planner, would
+/// otherwise go on until the time limit).
 class LiftedGoal : public ob::GoalRegion {
  public:
   LiftedGoal(const ob::SpaceInformationPtr& si, const Model& model) : ob::GoalRegion(si), model_(model) {
@@ -182,11 +186,18 @@ class LiftedGoal : public ob::GoalRegion {
   }
   double distanceGoal(const ob::State* s) const override {
     const State m = ModelState(s);
-    return model_.IsLifted(m) && model_.IsValid(m) ? 0.0 : 0.1 + model_.GoalDistance(m);
+    if (model_.IsLifted(m) && model_.IsValid(m)) {
+      reached_ = true;
+      return 0.0;
+    }
+    return 0.1 + model_.GoalDistance(m);
   }
+  bool reached() const { return reached_; }
+  void Reset() { reached_ = false; }
 
  private:
   const Model& model_;
+  mutable std::atomic<bool> reached_{false};
 };
 
 /// For KPIECE1, EST and PDST: object rotation, finger 1's place (as an angle) and
@@ -206,14 +217,18 @@ class HybridProjection : public ob::ProjectionEvaluator {
   double perimeter_;
 };
 
-/// An OMPL control planner with its own seeded generator, stopping at its first
-/// exact solution (so the result does not depend on the time limit).
+/// An OMPL control planner with its own seeded generator, stopping as soon as it
+/// reaches the goal (so the result does not depend on the time limit).
 template <class P>
 class FirstSolution : public P {
  public:
   FirstSolution(const oc::SpaceInformationPtr& si, std::uint_fast32_t seed) : P(si) { this->rng_.setLocalSeed(seed); }
   ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
-    return P::solve(ob::plannerOrTerminationCondition(ptc, ob::exactSolnPlannerTerminationCondition(this->pdef_)));
+    auto* goal = dynamic_cast<LiftedGoal*>(this->pdef_->getGoal().get());
+    if (goal == nullptr) return P::solve(ptc);
+    goal->Reset();
+    const ob::PlannerTerminationCondition reached([goal] { return goal->reached(); });
+    return P::solve(ob::plannerOrTerminationCondition(ptc, reached));
   }
 };
 
@@ -279,6 +294,8 @@ HybridSetup::HybridSetup(const PlanningProblem& problem, const hybrid::ModelOpti
   setup_->setStateValidityChecker(std::make_shared<Validity>(si, model));
   setup_->setStatePropagator(std::make_shared<Propagator>(si, model));
   setup_->setGoal(std::make_shared<LiftedGoal>(si, model));
+  // Plan length in operations (SST asks for an objective; the others ignore it).
+  setup_->getProblemDefinition()->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
   for (const State& s : starts) {
     ob::ScopedState<> start(space);
     WriteState(s, start.get());
@@ -304,7 +321,11 @@ ob::PlannerPtr HybridSetup::MakePlanner(const std::string& name, std::uint64_t s
   }
   if (name == "SST") {
     auto p = std::make_shared<FirstSolution<oc::SST>>(si, local);
+    p->setProblemDefinition(setup_->getProblemDefinition());  // SST's setup needs it
     p->setNearestNeighbors<ompl::NearestNeighborsLinear>();
+    // OMPL's default pruning radius (0.1) prunes the few states that lead to a lift:
+    // with it, SST found no beverage-container pick in 3 s; with 0.02 it does.
+    p->setPruningRadius(0.02);
     return p;
   }
   if (name == "KPIECE1") return std::make_shared<FirstSolution<oc::KPIECE1>>(si, local);
