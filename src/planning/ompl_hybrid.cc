@@ -13,8 +13,9 @@
 // sequence, and RNG::setSeed works only before the first RNG exists, so a second plan
 // in the same process would differ. Here every generator the search draws from - the
 // state sampler, the control sampler and the planner's own - gets a local seed
-// derived from the plan's seed, and nearest-neighbour queries use the exact linear
-// structure (GNAT picks its pivots with yet another RNG).
+// derived from the plan's seed, and nearest-neighbour queries use OMPL's sqrt-approximate
+// structure, which draws no random numbers (GNAT picks its pivots with yet another
+// RNG, not seedable from outside).
 
 #include "ompl_hybrid.h"
 
@@ -40,7 +41,7 @@
 #include <ompl/control/planners/sst/SST.h>
 #include <ompl/control/spaces/DiscreteControlSpace.h>
 #include <ompl/control/spaces/RealVectorControlSpace.h>
-#include <ompl/datastructures/NearestNeighborsLinear.h>
+#include <ompl/datastructures/NearestNeighborsSqrtApprox.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -107,6 +108,24 @@ Control ModelControl(const oc::Control* c) {
   m.b = p[1];
   return m;
 }
+
+/// The compound space with its weighted distance written out (the generic one calls
+/// five virtual sub-distances and dominated the search's time).
+class HybridStateSpace : public ob::CompoundStateSpace {
+ public:
+  HybridStateSpace(double x_weight, double u_weight) : x_weight_(x_weight), u_weight_(u_weight) {}
+  double distance(const ob::State* a, const ob::State* b) const override {
+    return std::abs(Real(a, kTheta) - Real(b, kTheta)) + x_weight_ * std::abs(Real(a, kX) - Real(b, kX)) +
+           u_weight_ * std::abs(Real(a, kU) - Real(b, kU)) +
+           kGraspWeight * std::abs(Discrete(a, kGrasp) - Discrete(b, kGrasp)) +
+           kPivotWeight * std::abs(Discrete(a, kPivot) - Discrete(b, kPivot));
+  }
+  static constexpr double kGraspWeight = 0.5;
+  static constexpr double kPivotWeight = 0.01;
+
+ private:
+  double x_weight_, u_weight_;
+};
 
 /// Uniform samples of the whole space, from a seeded generator.
 class HybridSampler : public ob::StateSampler {
@@ -250,7 +269,8 @@ HybridSetup::HybridSetup(const PlanningProblem& problem, const hybrid::ModelOpti
   const double diameter = problem.object.polygon.Diameter();
   const double reach = 2 * model.perimeter() + diameter;
 
-  auto space = std::make_shared<ob::CompoundStateSpace>();
+  const double x_weight = 2.0 / diameter, u_weight = 2 * kPi / model.perimeter();
+  auto space = std::make_shared<HybridStateSpace>(x_weight, u_weight);
   auto add_real = [&](const char* name, double low, double high, double weight) {
     auto r = std::make_shared<ob::RealVectorStateSpace>(1);
     r->setBounds(low, high);
@@ -258,14 +278,14 @@ HybridSetup::HybridSetup(const PlanningProblem& problem, const hybrid::ModelOpti
     space->addSubspace(r, weight);
   };
   add_real("theta", -4 * kPi, 4 * kPi, 1.0);
-  add_real("x", problem.scene.start_x - reach, problem.scene.start_x + reach, 2.0 / diameter);
-  add_real("u", 0.0, model.perimeter(), 2 * kPi / model.perimeter());
+  add_real("x", problem.scene.start_x - reach, problem.scene.start_x + reach, x_weight);
+  add_real("u", 0.0, model.perimeter(), u_weight);
   auto grasp = std::make_shared<ob::DiscreteStateSpace>(0, hybrid::kBroken);
   grasp->setName("grasp");
-  space->addSubspace(grasp, 0.5);
+  space->addSubspace(grasp, HybridStateSpace::kGraspWeight);
   auto pivot = std::make_shared<ob::DiscreteStateSpace>(0, 2 * n - 1);
   pivot->setName("pivot");
-  space->addSubspace(pivot, 0.01);
+  space->addSubspace(pivot, HybridStateSpace::kPivotWeight);
   space->lock();
   auto sampler_streams = std::make_shared<std::uint64_t>(0);
   space->setStateSamplerAllocator([seed, sampler_streams](const ob::StateSpace* s) -> ob::StateSamplerPtr {
@@ -316,13 +336,13 @@ ob::PlannerPtr HybridSetup::MakePlanner(const std::string& name, std::uint64_t s
   const std::uint_fast32_t local = Fold(seed, 3000);
   if (name == "RRT") {
     auto p = std::make_shared<FirstSolution<oc::RRT>>(si, local);
-    p->setNearestNeighbors<ompl::NearestNeighborsLinear>();
+    p->setNearestNeighbors<ompl::NearestNeighborsSqrtApprox>();
     return p;
   }
   if (name == "SST") {
     auto p = std::make_shared<FirstSolution<oc::SST>>(si, local);
     p->setProblemDefinition(setup_->getProblemDefinition());  // SST's setup needs it
-    p->setNearestNeighbors<ompl::NearestNeighborsLinear>();
+    p->setNearestNeighbors<ompl::NearestNeighborsSqrtApprox>();
     // OMPL's default pruning radius (0.1) prunes the few states that lead to a lift:
     // with it, SST found no beverage-container pick in 3 s; with 0.02 it does.
     p->setPruningRadius(0.02);
