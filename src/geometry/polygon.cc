@@ -114,11 +114,12 @@ Polygon::Polygon(std::vector<Vec2> vertices) {
   vertices_ = std::move(vertices);
   area_ = area;
   area_centroid_ = ComputeAreaCentroid(vertices_, area_);
-}
-
-const Vec2& Polygon::vertex(int i) const {
-  const int n = size();
-  return vertices_[static_cast<std::size_t>(((i % n) + n) % n)];
+  box_lo_ = box_hi_ = vertices_.front();
+  for (const Vec2& p : vertices_) {
+    box_lo_ = box_lo_.cwiseMin(p);
+    box_hi_ = box_hi_.cwiseMax(p);
+    max_abs_ = std::max({max_abs_, std::abs(p.x()), std::abs(p.y())});
+  }
 }
 
 Vec2 Polygon::EdgeDirection(int i) const { return (vertex(i + 1) - vertex(i)).normalized(); }
@@ -143,18 +144,52 @@ double Polygon::BoundaryDistance(const Vec2& p) const {
   return best;
 }
 
+bool Polygon::BoundaryFartherThan(const Vec2& p, double distance) const {
+  // BoundaryDistance is the smallest edge distance that is not NaN (std::min drops
+  // NaN), or infinity; it exceeds `distance` exactly when no edge distance is
+  // <= distance and infinity > distance.
+  if (std::isnan(distance)) return false;
+  // An edge whose bounding box lies more than `reach` from p along x or y is farther
+  // than `distance` however PointSegmentDistance rounds: its closest point stays
+  // within a few ulps of max_abs_ of the box, and the norm is at least the axis gap
+  // minus a few ulps of it. The 1e-9 relative slack is ~10^6 times that rounding.
+  const double reach = distance + 1e-9 * (max_abs_ + std::abs(distance)) + 1e-150;
+  const std::size_t n = vertices_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& a = vertices_[i];
+    const Vec2& b = vertices_[i + 1 == n ? 0 : i + 1];
+    if (p.x() - std::max(a.x(), b.x()) > reach || std::min(a.x(), b.x()) - p.x() > reach ||
+        p.y() - std::max(a.y(), b.y()) > reach || std::min(a.y(), b.y()) - p.y() > reach) {
+      continue;
+    }
+    if (PointSegmentDistance(p, a, b) <= distance) return false;
+  }
+  return std::numeric_limits<double>::infinity() > distance;
+}
+
 bool Polygon::ContainsStrictly(const Vec2& p, double tol) const {
+  // Outside the bounding box nothing toggles the crossing parity below: at or above
+  // the top or below the bottom no edge straddles p.y; right of the box every crossing
+  // x is left of p (the interpolated x stays within a few ulps of max_abs_ of the
+  // box); left of it every straddling edge toggles, and a closed boundary has an even
+  // number of them. So the answer there is false, as the full test would say.
+  const double slack = 1e-9 * max_abs_;
+  if (!(p.y() >= box_lo_.y() && p.y() < box_hi_.y() && p.x() >= box_lo_.x() - slack &&
+        p.x() <= box_hi_.x() + slack)) {
+    if (!std::isnan(p.x()) && !std::isnan(p.y())) return false;
+  }
   // Even-odd crossing test; points within tol of the boundary count as outside.
   bool inside = false;
-  for (int i = 0; i < size(); ++i) {
-    const Vec2& a = vertex(i);
-    const Vec2& b = vertex(i + 1);
+  const std::size_t n = vertices_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& a = vertices_[i];
+    const Vec2& b = vertices_[i + 1 == n ? 0 : i + 1];
     if ((a.y() > p.y()) != (b.y() > p.y())) {
       const double x = a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
       if (x > p.x()) inside = !inside;
     }
   }
-  return inside && BoundaryDistance(p) > tol;
+  return inside && BoundaryFartherThan(p, tol);
 }
 
 double Polygon::Diameter() const {

@@ -1,6 +1,7 @@
 #pragma once
 /// A simple polygon in the plane of motion, the object model of the planner.
 
+#include <cstddef>
 #include <vector>
 
 #include "tippick/types.h"
@@ -22,7 +23,10 @@ class Polygon {
   const std::vector<Vec2>& vertices() const { return vertices_; }
   int size() const { return static_cast<int>(vertices_.size()); }
   /// Vertex i, index taken modulo size().
-  const Vec2& vertex(int i) const;
+  const Vec2& vertex(int i) const {
+    const int n = size();
+    return vertices_[static_cast<std::size_t>(i >= 0 && i < n ? i : ((i % n) + n) % n)];
+  }
   /// Unit vector along edge i, from vertex i to vertex i+1.
   Vec2 EdgeDirection(int i) const;
   double EdgeLength(int i) const;
@@ -37,6 +41,9 @@ class Polygon {
   bool ContainsStrictly(const Vec2& p, double tol = 1e-12) const;
   /// Distance from p to the boundary.
   double BoundaryDistance(const Vec2& p) const;
+  /// Same as BoundaryDistance(p) > distance, but stops at the first edge within
+  /// distance and skips edges whose bounding box is provably farther.
+  bool BoundaryFartherThan(const Vec2& p, double distance) const;
   /// Largest distance between two vertices.
   double Diameter() const;
 
@@ -44,6 +51,10 @@ class Polygon {
   std::vector<Vec2> vertices_;
   double area_ = 0.0;
   Vec2 area_centroid_ = Vec2::Zero();
+  // Bounding box and largest |coordinate| of the vertices, for exact early rejects.
+  Vec2 box_lo_ = Vec2::Zero();
+  Vec2 box_hi_ = Vec2::Zero();
+  double max_abs_ = 0.0;
 };
 
 /// Convex hull of a point set, CCW, without collinear points. Uses CGAL.
