@@ -75,6 +75,7 @@ class PlanChecker {
     if (polygon_->vertices() != plan_.polygon) {
       return Violation{"plan", "object.polygon is not listed CCW with distinct corners"};
     }
+    PrepareEdgeRejects();
     if (!Polygon(ConvexHull(plan_.polygon)).ContainsStrictly(plan_.com, 0.0)) {
       return Violation{"plan", "object.com " + Pt(plan_.com) + " lies outside the object's convex hull"};
     }
@@ -92,10 +93,41 @@ class PlanChecker {
     return std::nullopt;
   }
 
+  // ToWorld of every vertex, with one cosine and sine for the lot: the same arithmetic
+  // as ToWorld, so the same numbers.
   std::vector<Vec2> WorldVertices(const Waypoint& w) const {
+    const Vec3& pose = w.object_pose;
+    const double c = std::cos(pose.z()), s = std::sin(pose.z());
     std::vector<Vec2> out;
-    for (const Vec2& p : plan_.polygon) out.push_back(ToWorld(w.object_pose, p));
+    out.reserve(plan_.polygon.size());
+    for (const Vec2& p : plan_.polygon) {
+      out.emplace_back(c * p.x() - s * p.y() + pose.x(), s * p.x() + c * p.y() + pose.y());
+    }
     return out;
+  }
+
+  // The edge loop of CheckFingerNormal skips an edge when the distance from p_B to it
+  // exceeds tol_.length. When the polygon and p_B are of sane size (no overflow, no
+  // edge so short that its squared length underflows) that distance is never NaN, and
+  // an edge whose bounding box is more than edge_reach_ from p_B along x or y is
+  // provably farther than tol_.length however the distance rounds (the slack is 1e-9
+  // relative, ~10^6 times the rounding), so it can be skipped without computing it.
+  void PrepareEdgeRejects() {
+    double max_abs = 0.0, min_length2 = INFINITY;
+    const std::size_t n = plan_.polygon.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2& a = plan_.polygon[i];
+      max_abs = std::max({max_abs, std::abs(a.x()), std::abs(a.y())});
+      min_length2 = std::min(min_length2, (plan_.polygon[i + 1 == n ? 0 : i + 1] - a).squaredNorm());
+    }
+    edge_rejects_ = max_abs < 1e100 && min_length2 > 1e-200 && std::isfinite(tol_.length) &&
+                    tol_.length >= 0.0 && tol_.length < 1e100;
+    edge_reach_ = tol_.length + 1e-9 * (max_abs + tol_.length) + 1e-150;
+  }
+
+  bool EdgeBoxFarFrom(const Vec2& p, const Vec2& a, const Vec2& b) const {
+    return p.x() - std::max(a.x(), b.x()) > edge_reach_ || std::min(a.x(), b.x()) - p.x() > edge_reach_ ||
+           p.y() - std::max(a.y(), b.y()) > edge_reach_ || std::min(a.y(), b.y()) - p.y() > edge_reach_;
   }
 
   Vec2 ToBody(const Waypoint& w, const Vec2& p_W) const {
@@ -117,9 +149,11 @@ class PlanChecker {
     const double theta = w.object_pose.z();
     const Vec2 n_B(Rotate(c.normal, -theta, 0), Rotate(c.normal, -theta, 1));
     const int n = poly.size();
+    const bool rejects = edge_rejects_ && std::abs(p_B.x()) < 1e100 && std::abs(p_B.y()) < 1e100;
     for (int i = 0; i < n; ++i) {
       const Vec2& a = poly.vertex(i);
       const Vec2& b = poly.vertex(i + 1);
+      if (rejects && EdgeBoxFarFrom(p_B, a, b)) continue;  // farther than tol_.length
       const Vec2 ab = b - a;
       const double t = std::clamp((p_B - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
       if ((a + t * ab - p_B).norm() > tol_.length) continue;
@@ -159,9 +193,9 @@ class PlanChecker {
       if ((c.normal - Vec2(0, 1)).norm() > tol_.normal) {
         return Violation{"2", "ground contact normal " + Pt(c.normal) + " is not (0, 1)"};
       }
-      double nearest = INFINITY;
-      for (const Vec2& v : verts) nearest = std::min(nearest, (v - c.point).norm());
-      if (nearest > tol_.length) {
+      if (!NearAVertex(verts, c.point)) {
+        double nearest = INFINITY;
+        for (const Vec2& v : verts) nearest = std::min(nearest, (v - c.point).norm());
         return Violation{"2", "ground contact at " + Pt(c.point) + " is " + Num(nearest) +
                                   " m from the nearest object vertex"};
       }
@@ -173,8 +207,9 @@ class PlanChecker {
       return Violation{"2", c.with + " contact at " + Pt(c.point) + " is " + Num(off) +
                                 " m from the finger at " + Pt(w.fingers[finger])};
     }
-    const double gap = polygon_->BoundaryDistance(ToBody(w, c.point));
-    if (gap > tol_.length) {
+    const Vec2 p_B = ToBody(w, c.point);
+    if (polygon_->BoundaryFartherThan(p_B, tol_.length)) {
+      const double gap = polygon_->BoundaryDistance(p_B);
       return Violation{"2", c.with + " contact at " + Pt(c.point) + " is " + Num(gap) +
                                 " m off the object's boundary"};
     }
@@ -305,9 +340,26 @@ class PlanChecker {
     return std::nullopt;
   }
 
+  // Same as "the nearest vertex is at most tol_.length from p", i.e. not
+  // (min over vertices of |v - p|, NaN skipped as std::min does, > tol_.length),
+  // stopping at the first vertex within tol_.length. |v - p| >= |dx| (1 - 2 eps) as
+  // rounded, so a vertex with |dx| or |dy| above tol_.length (1 + 1e-9) is farther.
+  bool NearAVertex(const std::vector<Vec2>& verts, const Vec2& p) const {
+    const double tol = tol_.length;
+    const double reach = tol * (1.0 + 1e-9) + 1e-150;
+    for (const Vec2& v : verts) {
+      const Vec2 d = v - p;
+      if (std::abs(d.x()) > reach || std::abs(d.y()) > reach) continue;
+      if (d.norm() <= tol) return true;
+    }
+    return !(INFINITY > tol);
+  }
+
   const Plan& plan_;
   const VerifyTolerances& tol_;
   std::optional<Polygon> polygon_;
+  bool edge_rejects_ = false;
+  double edge_reach_ = 0.0;
 };
 
 }  // namespace
