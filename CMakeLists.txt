@@ -50,6 +50,7 @@ add_library(tippick SHARED
   src/planning/collision.cc
   src/planning/hybrid_model.cc
   src/planning/ompl_hybrid.cc
+  src/planning/ompl_benchmark.cc
   src/kinematics/dd_arm.cc
   src/trajectory/trajectory.cc
   src/io/yaml_field.cc
@@ -57,6 +58,7 @@ add_library(tippick SHARED
   src/io/plan_file.cc
   src/io/arm_file.cc
   src/io/scene_file.cc
+  src/io/bench_suite_file.cc
   src/io/svg_render.cc
 )
 add_library(tippick::tippick ALIAS tippick)
@@ -104,6 +106,7 @@ if(TIPPICK_BUILD_APPS)
     apps/tippick/verify.cc
     apps/tippick/trajectory.cc
     apps/tippick/render.cc
+    apps/tippick/bench.cc
     apps/tippick/commands.h
   )
   set_target_properties(tippick_cli PROPERTIES OUTPUT_NAME tippick)

@@ -36,4 +36,7 @@ void RegisterTrajectory(CLI::App& app, int& exit_code);
 /// `tippick render PLAN.json -o OUT.svg [--animate] [--frames N]`.
 void RegisterRender(CLI::App& app, int& exit_code);
 
+/// `tippick bench SUITE.yaml -o DIR [--shard I/N] [--seed S]`.
+void RegisterBench(CLI::App& app, int& exit_code);
+
 }  // namespace tippick::cli

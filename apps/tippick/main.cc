@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   RegisterVerify(app, exit_code);
   RegisterRender(app, exit_code);
   RegisterTrajectory(app, exit_code);
+  RegisterBench(app, exit_code);
   try {
     app.parse(argc, argv);
     return exit_code;

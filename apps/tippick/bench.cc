@@ -1,0 +1,93 @@
+// `tippick bench SUITE.yaml -o DIR [--shard I/N] [--seed S]`: one OMPL benchmark log
+// per case of the suite (docs/benchmarking.md).
+
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+#include "commands.h"
+#include "tippick/errors.h"
+#include "tippick/io/bench_suite_file.h"
+#include "tippick/planning/benchmark.h"
+#include "tippick/planning/ompl_planner.h"
+
+namespace tippick::cli {
+namespace {
+
+struct BenchOptions {
+  std::string suite;
+  std::string output;
+  std::string shard = "1/1";
+  std::uint64_t seed = 1;
+};
+
+// "I/N" with 1 <= I <= N.
+std::pair<int, int> ParseShard(const std::string& text) {
+  int i = 0, n = 0;
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%d/%d%c", &i, &n, &tail) != 2 || n < 1 || i < 1 || i > n) {
+    throw CLI::ValidationError("--shard", "expected I/N with 1 <= I <= N, got '" + text + "'");
+  }
+  return {i, n};
+}
+
+void MakeFolder(const std::string& path) {
+  if (mkdir(path.c_str(), 0777) != 0 && errno != EEXIST) ThrowUnreadable("cannot create the folder " + path);
+  struct stat info;
+  if (stat(path.c_str(), &info) != 0 || !S_ISDIR(info.st_mode)) ThrowUnreadable(path + " is not a folder");
+}
+
+int RunBench(const BenchOptions& o) {
+  const auto [shard, shards] = ParseShard(o.shard);
+  const BenchSuite suite = ReadBenchSuiteFile(o.suite);
+  const SurfaceTable surfaces = BundledSurfaces();
+  MakeFolder(o.output);
+  SeedOmplOnce(o.seed);
+  SetOmplConsole(false);
+  BenchSettings settings{suite.time, suite.runs, suite.memory, o.seed};
+
+  std::size_t mine = 0;
+  for (std::size_t k = 0; k < suite.cases.size(); ++k) mine += static_cast<int>(k % shards) == shard - 1;
+  std::size_t done = 0;
+  for (std::size_t k = 0; k < suite.cases.size(); ++k) {
+    if (static_cast<int>(k % shards) != shard - 1) continue;
+    const BenchCase& c = suite.cases[k];
+    const PlanningProblem problem = LoadBenchCase(c, surfaces);
+    const std::string log = o.output + "/" + c.name + ".log";
+    ++done;
+    const BenchProgress progress = [&](const std::string& planner, int run, int runs) {
+      std::cerr << "\rbench: case " << done << "/" << mine << " " << c.name << ": " << planner << " run "
+                << run + 1 << "/" << runs << "        " << std::flush;
+    };
+    settings.seed = o.seed + 104729 * k;  // a case's runs do not depend on the sharding
+    const std::vector<BenchPlannerResult> results =
+        RunBenchmark(suite.name + "/" + c.name, problem, suite.planners, settings, log, progress);
+    std::cerr << "\r" << std::string(78, ' ') << "\r";
+    std::cout << c.name << ":";
+    for (const BenchPlannerResult& r : results) {
+      char line[160];
+      std::snprintf(line, sizeof line, " %s %d/%d solved, %d verified, median %.3g s;", r.planner.c_str(), r.solved,
+                    r.runs, r.verified, r.median_time);
+      std::cout << line;
+    }
+    std::cout << " -> " << log << std::endl;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void RegisterBench(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<BenchOptions>();
+  CLI::App* c = app.add_subcommand("bench", "Benchmark planners on a suite of cases (OMPL benchmark logs)");
+  c->add_option("SUITE", o->suite, "suite file (YAML, docs/benchmarking.md)")->required();
+  c->add_option("-o,--output", o->output, "folder for the logs, one CASE.log per case")->required();
+  c->add_option("--shard", o->shard, "run only cases k with k % N == I - 1 (I/N, default 1/1)");
+  c->add_option("--seed", o->seed, "base random seed (default 1)");
+  c->callback([o, &exit_code] { exit_code = RunBench(*o); });
+}
+
+}  // namespace tippick::cli
