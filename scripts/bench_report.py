@@ -8,7 +8,7 @@ benchmark logs of `tippick bench` (docs/benchmarking.md). Per experiment (one pe
 case) and planner the report gives the runs, the success rate (`solved`), the
 verified rate (`verified`), the distribution of the `time` column (a box plot on a
 log axis with every run drawn, unsolved runs marked), the median time and, where
-the logs have them, the medians of `steps` and `regrasps` and the least
+the logs have them, the medians of `steps`, `regrasps` and `waypoints` and the least
 `min_margin`; then a summary over all cases per planner. Inline CSS and SVG, no
 JavaScript, nothing fetched; the same database always gives the same bytes.
 
@@ -34,7 +34,7 @@ EX_USAGE, EX_DATAERR, EX_NOINPUT, EX_SOFTWARE, EX_CANTCREAT = 64, 65, 66, 70, 73
 STANDARD_EXPERIMENT_COLUMNS = {
     "id", "name", "totaltime", "timelimit", "memorylimit", "runcount", "version",
     "hostname", "cpuinfo", "date", "seed", "setup"}
-EXTRA_RUN_COLUMNS = ("verified", "steps", "regrasps", "min_margin")
+EXTRA_RUN_COLUMNS = ("verified", "steps", "regrasps", "waypoints", "min_margin")
 
 
 class Failure(Exception):
@@ -196,7 +196,7 @@ def stats(runs, extras):
     }
     if "verified" in extras:
         s["verified"] = sum(1 for r in runs if r.get("verified"))
-    for c in ("steps", "regrasps"):
+    for c in ("steps", "regrasps", "waypoints"):
         if c in extras:
             s[c] = median(r.get(c) for r in runs)
     if "min_margin" in extras:
@@ -388,6 +388,8 @@ def case_table(case_name, planner_names, per_planner, extras):
         head.append('<th class="num">steps</th>')
     if "regrasps" in extras:
         head.append('<th class="num">regrasps</th>')
+    if "waypoints" in extras:
+        head.append('<th class="num">waypoints</th>')
     if "min_margin" in extras:
         head.append('<th class="num">min margin: least / median</th>')
     rows = ["<table>", "<tr>" + "".join(head) + "</tr>"]
@@ -409,6 +411,8 @@ def case_table(case_name, planner_names, per_planner, extras):
             cells.append(f'<td class="num">{fmt_g(s["steps"])}</td>')
         if "regrasps" in extras:
             cells.append(f'<td class="num">{fmt_g(s["regrasps"])}</td>')
+        if "waypoints" in extras:
+            cells.append(f'<td class="num">{fmt_g(s["waypoints"], 6)}</td>')
         if "min_margin" in extras:
             mm = s["min_margin"]
             text = f"{fmt_mm(mm[0])} / {fmt_mm(mm[1])}" if mm else "\u2014"
@@ -520,13 +524,14 @@ def report(cases, extras, title, db_name):
             "solution within the time limit (approximate solutions do not count).</dd>",
             "<dt>verified</dt><dd>tippick's <code>verified</code>: runs whose plan passed "
             "tippick's checks (the plan-format rules and the start and end conditions, as "
-            "<code>tippick verify</code>).</dd>",
+            "<code>tippick verify</code>, and with a scene the collision check).</dd>",
             "<dt>median time, quartiles</dt><dd>of OMPL's <code>time</code> over all runs "
             "(an unsolved run counts with the time it took, about the limit); "
             "interpolated between order statistics. <em>Median time, solved</em>: over the "
             "solved runs only.</dd>",
-            "<dt>steps, regrasps</dt><dd>medians over the runs that give them: the steps "
-            "(tip, regrasp, lift ...) and the regrasps of the plan.</dd>",
+            "<dt>steps, regrasps, waypoints</dt><dd>medians over the runs that give them "
+            "(those with a plan): the plan's steps (approach, tip, regrasp, lift ...), "
+            "regrasps and waypoints.</dd>",
             "<dt>min margin</dt><dd>each run's <code>min_margin</code> is the least "
             "equilibrium margin over its plan (metres, shown in mm); the table gives the "
             "least over the runs and their median.</dd>",
