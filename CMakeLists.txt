@@ -152,6 +152,8 @@ if(TIPPICK_BUILD_TESTS)
     tests/planning/analytic_planner_test.cc
     tests/planning/verify_test.cc
     tests/planning/collision_test.cc
+    tests/planning/hybrid_model_test.cc
+    tests/planning/ompl_planner_test.cc
     tests/io/scene_file_test.cc
     tests/io/svg_render_test.cc
   )

@@ -1,0 +1,2 @@
+// Tests of ompl_planner_test: written next.
+#include <catch2/catch.hpp>
