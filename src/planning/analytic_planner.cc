@@ -50,6 +50,8 @@ double Wrap(double a) {
 
 double Angle(const Vec2& v) { return std::atan2(v.y(), v.x()); }
 
+double Cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
 std::string Num(double v, const char* format = "%.4g") {
   if (v == 0.0) v = 0.0;  // no "-0" in messages
   char buffer[32];
@@ -181,10 +183,16 @@ class Procedure {
     return out;
   }
 
+  // The vertices of VerticesW(pose) with y <= kOnGround, in order; the same arithmetic,
+  // with x worked out only for those.
   std::vector<Contact> GroundContacts(const Vec3& pose) const {
+    const double c = std::cos(pose.z()), s = std::sin(pose.z());
     std::vector<Contact> out;
-    for (const Vec2& v : VerticesW(pose)) {
-      if (v.y() <= kOnGround) out.push_back(Contact{v, Vec2(0, 1), s_.mu_ground});
+    for (const Vec2& p : s_.polygon.vertices()) {
+      const double y = s * p.x() + c * p.y() + pose.y();
+      if (y <= kOnGround) {
+        out.push_back(Contact{Vec2(c * p.x() - s * p.y() + pose.x(), y), Vec2(0, 1), s_.mu_ground});
+      }
     }
     return out;
   }
@@ -237,15 +245,61 @@ class Procedure {
     return Holds({FingerContact(f1, pose, s_.mu_finger), FingerContact(f2, pose, mu2)}, pose);
   }
 
-  // Rotation (CCW, rad) about the pivot until the next vertex lands on the ground.
+  // Rotation (CCW, rad) about the pivot until the next vertex lands on the ground:
+  // the smallest phi(d) = pi - atan2(max(d.y, 0), d.x) > 1e-12 over the vertices d
+  // from the pivot, the first vertex with it landing.
+  //
+  // Computing atan2 for every vertex is the cost, so most are ruled out without it,
+  // exactly: take a reference r above the pivot whose phi is surely > 1e-12 (d.x >= 0,
+  // or d.y >= 1e-6 |d.x|), and a vertex i above the pivot (d.y > 0) with
+  // cross(d_i, d_r) > 1e-9 |d_i|_1 |d_r|_1. Then the true angles differ by at least
+  // asin(1e-9 - rounding) ~ 1e-9 rad, phi_i's true angle being the larger, while the
+  // computed phi is within a few ulps of pi (~1e-15 rad) of its true angle: so
+  // phi_i > phi_r >= the minimum, and i can neither be the minimum nor tie with it.
+  // Every other vertex gets its phi as before, and the scan keeps the original
+  // order and comparisons, so the result is the same to the last bit.
   double SwitchAngle(const Vec2& pivot_W, int* landing) const {
     double best = INFINITY;
-    const std::vector<Vec2> vertices = VerticesW(pose_);
-    for (int i = 0; i < s_.polygon.size(); ++i) {
+    std::vector<Vec2> ds = VerticesW(pose_);
+    const int n = s_.polygon.size();
+    // 0: skipped as before (the pivot, or too close to it), 1: phi to be computed.
+    std::vector<char> use(static_cast<std::size_t>(n), 0);
+    int ref = -1;
+    bool prune = true;
+    for (int i = 0; i < n; ++i) {
       if (i == pivot_) continue;
-      const Vec2 d = vertices[static_cast<std::size_t>(i)] - pivot_W;
+      Vec2& d = ds[static_cast<std::size_t>(i)];
+      d -= pivot_W;
       if (d.norm() < 1e-12) continue;
-      const double phi = kPi - std::atan2(std::max(d.y(), 0.0), d.x());
+      use[static_cast<std::size_t>(i)] = 1;
+      if (!(std::abs(d.x()) < 1e150 && std::abs(d.y()) < 1e150)) prune = false;
+      const bool surely_valid = d.y() > 0 && (d.x() >= 0 || d.y() >= 1e-6 * -d.x());
+      if (surely_valid && (ref < 0 || Cross(ds[static_cast<std::size_t>(ref)], d) > 0)) ref = i;
+    }
+    const auto phi_of = [](const Vec2& d) { return kPi - std::atan2(std::max(d.y(), 0.0), d.x()); };
+    double phi_ref = 0.0;
+    Vec2 d_ref = Vec2::Zero();
+    double norm1_ref = 0.0;
+    if (prune && ref >= 0) {
+      d_ref = ds[static_cast<std::size_t>(ref)];
+      phi_ref = phi_of(d_ref);
+      norm1_ref = std::abs(d_ref.x()) + std::abs(d_ref.y());
+    } else {
+      ref = -1;
+    }
+    for (int i = 0; i < n; ++i) {
+      if (!use[static_cast<std::size_t>(i)]) continue;
+      const Vec2& d = ds[static_cast<std::size_t>(i)];
+      double phi;
+      if (i == ref) {
+        phi = phi_ref;
+      } else {
+        if (ref >= 0 && d.y() > 0 &&
+            Cross(d, d_ref) > 1e-9 * ((std::abs(d.x()) + std::abs(d.y())) * norm1_ref)) {
+          continue;  // phi > phi_ref: see above
+        }
+        phi = phi_of(d);
+      }
       if (phi > 1e-12 && phi < best) {
         best = phi;
         *landing = i;
@@ -535,11 +589,11 @@ std::vector<std::pair<Finger, Finger>> GraspVariants(const Polygon& poly, const 
 // collisions) and returns why it is rejected, or nothing.
 using AcceptFn = std::function<std::optional<std::string>(Attempt&)>;
 
-std::optional<Attempt> RunDirection(const Setup& setup, int rest_i, int rest_j, double start_x,
-                                    const AcceptFn& accept, std::string* reason) {
+// `pairs` is FindAntipodalPairs(setup.polygon, setup.delta, setup.mu_finger), found
+// once per polygon by the caller.
+std::optional<Attempt> RunDirection(const Setup& setup, const std::vector<AntipodalPair>& pairs, int rest_i,
+                                    int rest_j, double start_x, const AcceptFn& accept, std::string* reason) {
   const Vec3 start = RestingPose(setup.polygon, setup.com_B, rest_i, rest_j, start_x);
-  const std::vector<AntipodalPair> pairs =
-      FindAntipodalPairs(setup.polygon, setup.delta, setup.mu_finger);
   if (pairs.empty()) {
     *reason = "no antipodal contact pair at delta = " + Num(setup.delta) + " m with finger friction " +
               Num(setup.mu_finger);
@@ -671,7 +725,12 @@ Plan PlanAnalytic(const PlanningProblem& problem, const AnalyticPlannerOptions& 
 
   std::optional<Attempt> best;
   std::string reasons;
-  if (FindAntipodalPairs(poly, problem.gripper.delta, problem.mu_finger).empty()) {
+  // The pairs of the object and, when clockwise tipping is tried, of its mirror image:
+  // the same for every start, so found once.
+  const std::vector<AntipodalPair> pairs = FindAntipodalPairs(poly, problem.gripper.delta, problem.mu_finger);
+  std::optional<Polygon> mirrored;
+  std::optional<std::vector<AntipodalPair>> mirrored_pairs;
+  if (pairs.empty()) {
     starts.clear();  // the same answer from every start
     reasons = "no antipodal contact pair at delta = " + Num(problem.gripper.delta) + " m with finger friction " +
               Num(problem.mu_finger);
@@ -695,13 +754,18 @@ Plan PlanAnalytic(const PlanningProblem& problem, const AnalyticPlannerOptions& 
     for (int dir = 0; dir < 2; ++dir) {
       const bool cw = dir == 1;
       if ((cw && !options.try_cw) || (!cw && !options.try_ccw)) continue;
-      const Polygon mirrored_or_not = cw ? Polygon(MirrorPolygon(poly.vertices())) : poly;
+      if (cw && !mirrored) mirrored.emplace(MirrorPolygon(poly.vertices()));
+      const Polygon& mirrored_or_not = cw ? *mirrored : poly;
       const Vec2 com_B = cw ? MirrorX(object.com) : object.com;
       // The mirrored hull edge i -> j runs from mirror(j) to mirror(i).
       const int rest_i = cw ? MirrorVertex(rest.end_vertex, n) : rest.index;
       const int rest_j = cw ? MirrorVertex(rest.index, n) : rest.end_vertex;
       const Setup setup{mirrored_or_not, com_B, object.mass, problem.gravity, problem.gripper.delta,
                         problem.gripper.finger_radius, problem.mu_ground, problem.mu_finger, options};
+      if (cw && !mirrored_pairs) {
+        mirrored_pairs = FindAntipodalPairs(setup.polygon, setup.delta, setup.mu_finger);
+      }
+      const std::vector<AntipodalPair>& direction_pairs = cw ? *mirrored_pairs : pairs;
       Plan candidate = plan;
       const AcceptFn accept = [&](Attempt& attempt) -> std::optional<std::string> {
         if (cw) MirrorPlanBack(attempt.steps, attempt.waypoints, n);
@@ -721,7 +785,7 @@ Plan PlanAnalytic(const PlanningProblem& problem, const AnalyticPlannerOptions& 
       };
       std::string reason;
       const std::optional<Attempt> attempt =
-          RunDirection(setup, rest_i, rest_j, cw ? -start_x : start_x, accept, &reason);
+          RunDirection(setup, direction_pairs, rest_i, rest_j, cw ? -start_x : start_x, accept, &reason);
       if (!attempt) {
         rest_reasons += std::string(rest_reasons.empty() ? "" : "; ") + (cw ? "cw: " : "ccw: ") + reason;
         continue;
