@@ -4,15 +4,18 @@
 # writes the report and checks that it names every case and planner, that the
 # success and verified rates it shows equal those computed here with SQL, that it
 # is self-contained, byte-identical when made twice and that its SVGs render; and
-# the exit codes and one-line errors for bad input.
-# Usage: bench_report_test.sh SOURCE_DIR
+# the exit codes and one-line errors for bad input. Given a tippick binary too, it
+# also runs `tippick bench` on data/benchmarks/smoke.yaml (about 15 to 25 s of
+# planning on one core) and checks the report of those logs the same way.
+# Usage: bench_report_test.sh SOURCE_DIR [TIPPICK_BINARY]
 # Exit 0 passed, 1 failed, 64 usage, 77 skipped (ompl_benchmark_statistics missing).
 set -u
-if [ $# -ne 1 ]; then
-  echo "usage: $0 SOURCE_DIR" >&2
+if [ $# -lt 1 ] || [ $# -gt 2 ]; then
+  echo "usage: $0 SOURCE_DIR [TIPPICK_BINARY]" >&2
   exit 64
 fi
 src=$1
+tippick=${2:-}
 report="$src/scripts/bench_report.py"
 if ! command -v ompl_benchmark_statistics >/dev/null 2>&1; then
   echo "SKIP: ompl_benchmark_statistics not found (Debian package ompl-demos)"
@@ -38,12 +41,12 @@ cmp -s "$tmp/a.html" "$tmp/b.html" || fail "two runs on the same database differ
 python3 "$report" "$tmp/bench.db" -o "$tmp/t.html" --title "Table <I>" || fail "--title"
 grep -q '<h1>Table &lt;I&gt;</h1>' "$tmp/t.html" || fail "--title not shown, or not escaped"
 
-echo "== names and rates against SQL"
-# Every expected fragment, computed from the database with SQL alone: the case
-# headings, the planner names as shown (control_X / geometric_X -> ompl:X, but
-# analytic), and each solved and verified cell, per case and planner and in the
-# summary, as "k/n (p%)".
-python3 - "$tmp/bench.db" >"$tmp/expected" <<'EOF' || fail "SQL queries"
+# check_against_sql DB HTML MIN: every expected fragment, computed from the database
+# with SQL alone, is in the report: the case headings, the planner names as shown
+# (control_X / geometric_X -> ompl:X, but analytic), and each solved and verified
+# cell, per case and planner and in the summary, as "k/n (p%)"; at least MIN of them.
+check_against_sql() {
+  python3 - "$1" >"$tmp/expected" <<'EOF' || fail "SQL queries on $1"
 import sqlite3, sys
 db = sqlite3.connect(sys.argv[1])
 def shown(name):
@@ -71,12 +74,16 @@ for planner, solved, verified, n in db.execute(q):
     print('<td class="num summary-solved" %s%s</td>' % (a, rate(solved, n)))
     print('<td class="num summary-verified" %s%s</td>' % (a, rate(verified, n)))
 EOF
-n=0
-while IFS= read -r line; do
-  n=$((n + 1))
-  grep -qF -- "$line" "$tmp/a.html" || fail "report lacks: $line"
-done <"$tmp/expected"
-[ "$n" -ge 20 ] || fail "only $n expected fragments from SQL (fixtures changed?)"
+  n=0
+  while IFS= read -r line; do
+    n=$((n + 1))
+    grep -qF -- "$line" "$2" || fail "$(basename "$2") lacks: $line"
+  done <"$tmp/expected"
+  [ "$n" -ge "$3" ] || fail "only $n expected fragments from SQL in $1, expected $3 or more"
+}
+
+echo "== names and rates against SQL"
+check_against_sql "$tmp/bench.db" "$tmp/a.html" 20
 for planner in analytic ompl:RRT ompl:KPIECE1 ompl:Fail; do
   grep -qF "<td class=\"planner\">$planner</td>" "$tmp/a.html" || fail "planner $planner missing"
 done
@@ -143,6 +150,31 @@ expect 66 "$tmp" -o "$tmp/out.html"
 expect 64 "$tmp/bench.db"
 expect 64 "$tmp/bench.db" -o "$tmp/out.html" --no-such-option
 expect 73 "$tmp/bench.db" -o "$tmp/no-such-dir/out.html"
+
+if [ -n "$tippick" ]; then
+  echo "== tippick bench data/benchmarks/smoke.yaml"
+  if "$tippick" bench "$src/data/benchmarks/smoke.yaml" -o "$tmp/smoke" >"$tmp/bench.out" 2>"$tmp/bench.err"; then
+    ls "$tmp"/smoke/*.log >/dev/null 2>&1 || fail "tippick bench wrote no logs"
+    if ompl_benchmark_statistics "$tmp"/smoke/*.log -d "$tmp/smoke.db" >"$tmp/load.out" 2>&1; then
+      python3 "$report" "$tmp/smoke.db" -o "$tmp/smoke.html" || fail "report of the smoke logs"
+      check_against_sql "$tmp/smoke.db" "$tmp/smoke.html" 3
+      for case in beverage_container cylinder wall_left; do
+        grep -qF ">smoke/$case</h3>" "$tmp/smoke.html" || fail "smoke case $case missing"
+        # the analytic planner solves every smoke case, in milliseconds
+        cells=$(grep -oF "data-case=\"smoke/$case\" data-planner=\"analytic\">3/3 (100%)" "$tmp/smoke.html" | wc -l)
+        [ "$cells" -eq 2 ] || fail "analytic not solved and verified 3/3 on smoke/$case"
+      done
+      for planner in analytic ompl:RRT ompl:KPIECE1 ompl:EST ompl:PDST ompl:SST; do
+        grep -qF "<td class=\"planner\">$planner</td>" "$tmp/smoke.html" || fail "smoke: planner $planner missing"
+      done
+    else
+      cat "$tmp/load.out"
+      fail "ompl_benchmark_statistics could not load the smoke logs"
+    fi
+  else
+    fail "tippick bench smoke.yaml: exit $?: $(tail -c 300 "$tmp/bench.err")"
+  fi
+fi
 
 [ $status -eq 0 ] && echo "bench_report_test: all passed"
 exit $status
