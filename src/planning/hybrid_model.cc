@@ -211,11 +211,11 @@ struct Model::Impl {
 
   bool AboveGround(const Vec2& finger_W) const { return finger_W.y() >= problem.gripper.finger_radius - 1e-12; }
 
-  // Object, fingers and gripper body against the obstacles (only with obstacles,
-  // as in the analytic planner).
+  // Object, fingers and gripper body against the obstacles, and the gripper's bar
+  // and shafts against the ground (also on a bare table).
   bool Collides(const Vec3& pose, const Vec2& f1_W, const Vec2& f2_W, bool with_object = true) const {
-    if (!obstacles) return false;
     const double r = problem.gripper.finger_radius;
+    if (!obstacles) return world.GripperBodyCollides({f1_W, f2_W}, ToWorld(pose, com_B), r, problem.gripper_body);
     if (with_object && world.ObjectCollides(poly, pose)) return true;
     if (world.FingerCollides(f1_W, r) || world.FingerCollides(f2_W, r)) return true;
     return world.GripperBodyCollides({f1_W, f2_W}, ToWorld(pose, com_B), r, problem.gripper_body);
@@ -497,7 +497,7 @@ struct Model::Impl {
       if (poly.ContainsStrictly(p_B, 0.0)) return Broken(s);
       const Vec2 p_W = ToWorld(pose, p_B);
       if (!AboveGround(p_W)) return Broken(s);
-      if (obstacles && (about_finger1 ? Collides(pose, stay_W, p_W, false) : Collides(pose, p_W, stay_W, false))) {
+      if (about_finger1 ? Collides(pose, stay_W, p_W, false) : Collides(pose, p_W, stay_W, false)) {
         return Broken(s);
       }
     }

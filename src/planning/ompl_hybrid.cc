@@ -29,7 +29,7 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ProjectionEvaluator.h>
 #include <ompl/base/StateSampler.h>
-#include <ompl/base/goals/GoalRegion.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/DiscreteStateSpace.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -197,11 +197,34 @@ class Validity : public ob::StateValidityChecker {
 
 /// Lifted states are the goal; elsewhere the distance guides approximate solutions.
 /// Remembers that a planner has reached it (SST, an optimising planner, would
-/// otherwise go on until the time limit).
-class LiftedGoal : public ob::GoalRegion {
+/// otherwise go on until the time limit). For RRT's and SST's goal bias it offers
+/// lifted states that hold, found once by seeded rejection sampling.
+class LiftedGoal : public ob::GoalSampleableRegion {
  public:
-  LiftedGoal(const ob::SpaceInformationPtr& si, const Model& model) : ob::GoalRegion(si), model_(model) {
+  LiftedGoal(const ob::SpaceInformationPtr& si, const Model& model, const State& start, std::uint_fast32_t seed)
+      : ob::GoalSampleableRegion(si), model_(model) {
     setThreshold(1e-6);  // GoalRegion tests distance < threshold; non-lifted states are >= 0.1 away
+    rng_.setLocalSeed(seed);
+    const Polygon& poly = model.problem().object.polygon;
+    for (int attempt = 0; attempt < kAttempts && static_cast<int>(goals_.size()) < kGoals; ++attempt) {
+      State g;
+      g.theta = start.theta + rng_.uniformReal(-kPi, kPi);
+      g.u = rng_.uniformReal(0.0, model.perimeter());
+      g.grasp = rng_.uniformInt(0, 1);
+      // The lowest vertex at this rotation is the pivot it was lifted from.
+      int lowest = 0;
+      double lowest_y = INFINITY;
+      for (int i = 0; i < poly.size(); ++i) {
+        const double y = Rotate(g.theta, poly.vertex(i)).y();
+        if (y < lowest_y) {
+          lowest_y = y;
+          lowest = i;
+        }
+      }
+      g.pivot = lowest + poly.size();
+      g.x = start.x;
+      if (model.IsValid(g)) goals_.push_back(g);
+    }
   }
   double distanceGoal(const ob::State* s) const override {
     const State m = ModelState(s);
@@ -211,11 +234,19 @@ class LiftedGoal : public ob::GoalRegion {
     }
     return 0.1 + model_.GoalDistance(m);
   }
+  void sampleGoal(ob::State* s) const override {
+    WriteState(goals_[static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(goals_.size()) - 1))], s);
+  }
+  unsigned int maxSampleCount() const override { return static_cast<unsigned int>(goals_.size()); }
   bool reached() const { return reached_; }
   void Reset() { reached_ = false; }
 
  private:
+  static constexpr int kAttempts = 400;
+  static constexpr int kGoals = 32;
   const Model& model_;
+  std::vector<State> goals_;
+  mutable ompl::RNG rng_;
   mutable std::atomic<bool> reached_{false};
 };
 
@@ -267,7 +298,7 @@ HybridSetup::HybridSetup(const PlanningProblem& problem, const hybrid::ModelOpti
   const std::vector<State> starts = model.StartStates();
   const int n = model.vertex_count();
   const double diameter = problem.object.polygon.Diameter();
-  const double reach = 2 * model.perimeter() + diameter;
+  const double reach = model.perimeter() + diameter;  // a full roll and then some
 
   const double x_weight = 2.0 / diameter, u_weight = 2 * kPi / model.perimeter();
   auto space = std::make_shared<HybridStateSpace>(x_weight, u_weight);
@@ -277,7 +308,7 @@ HybridSetup::HybridSetup(const PlanningProblem& problem, const hybrid::ModelOpti
     r->setName(name);
     space->addSubspace(r, weight);
   };
-  add_real("theta", -4 * kPi, 4 * kPi, 1.0);
+  add_real("theta", -3 * kPi, 3 * kPi, 1.0);
   add_real("x", problem.scene.start_x - reach, problem.scene.start_x + reach, x_weight);
   add_real("u", 0.0, model.perimeter(), u_weight);
   auto grasp = std::make_shared<ob::DiscreteStateSpace>(0, hybrid::kBroken);
@@ -313,7 +344,7 @@ HybridSetup::HybridSetup(const PlanningProblem& problem, const hybrid::ModelOpti
   si->setMinMaxControlDuration(1, 4);
   setup_->setStateValidityChecker(std::make_shared<Validity>(si, model));
   setup_->setStatePropagator(std::make_shared<Propagator>(si, model));
-  setup_->setGoal(std::make_shared<LiftedGoal>(si, model));
+  setup_->setGoal(std::make_shared<LiftedGoal>(si, model, starts.empty() ? State{} : starts.front(), Fold(seed, 4000)));
   // Plan length in operations (SST asks for an objective; the others ignore it).
   setup_->getProblemDefinition()->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
   for (const State& s : starts) {
@@ -414,11 +445,9 @@ std::string HybridSetup::ToPlan(const oc::PathControl& path, bool simplify, Plan
   if (!report.valid) return "internal error: the plan failed verification: " + report.violation;
   const PlanningProblem& p = model.problem();
   const CollisionWorld world(p.scene);
-  if (world.obstacle_count() > 0) {
-    for (std::size_t k = 0; k < plan->waypoints.size(); ++k) {
-      const WaypointCollision hit = world.WaypointCollides(*plan, plan->waypoints[k], p.gripper_body);
-      if (hit) return "internal error: at waypoint " + std::to_string(k) + " the " + hit.Describe();
-    }
+  for (std::size_t k = 0; k < plan->waypoints.size(); ++k) {
+    const WaypointCollision hit = world.WaypointCollides(*plan, plan->waypoints[k], p.gripper_body);
+    if (hit) return "internal error: at waypoint " + std::to_string(k) + " the " + hit.Describe();
   }
   if (info) {
     info->operations = static_cast<int>(ops.size());
