@@ -25,6 +25,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <functional>
 #include <optional>
 #include <string>
@@ -172,27 +173,30 @@ class Procedure {
     return Rotate(pose.z(), s_.polygon.InwardNormal(f.edge));
   }
 
-  // All vertices in the world at `pose`, with one sine and cosine for the lot.
-  std::vector<Vec2> VerticesW(const Vec3& pose) const {
-    const double c = std::cos(pose.z()), s = std::sin(pose.z());
-    std::vector<Vec2> out;
-    out.reserve(s_.polygon.vertices().size());
-    for (const Vec2& p : s_.polygon.vertices()) {
-      out.emplace_back(c * p.x() - s * p.y() + pose.x(), s * p.x() + c * p.y() + pose.y());
+  // All vertices in the world at `pose`, with one sine and cosine for the lot. A tip
+  // increment asks for the same pose several times (equilibrium at the next pose, its
+  // waypoint, the next switch angle), so the last answer is kept for a bitwise equal
+  // pose. The reference is valid until the next call.
+  const std::vector<Vec2>& VerticesW(const Vec3& pose) const {
+    if (vertices_cached_ && std::memcmp(vertices_pose_.data(), pose.data(), sizeof(double) * 3) == 0) {
+      return vertices_W_;
     }
-    return out;
+    const double c = std::cos(pose.z()), s = std::sin(pose.z());
+    const std::vector<Vec2>& body = s_.polygon.vertices();
+    vertices_W_.resize(body.size());
+    for (std::size_t i = 0; i < body.size(); ++i) {
+      const Vec2& p = body[i];
+      vertices_W_[i] = Vec2(c * p.x() - s * p.y() + pose.x(), s * p.x() + c * p.y() + pose.y());
+    }
+    vertices_pose_ = pose;
+    vertices_cached_ = true;
+    return vertices_W_;
   }
 
-  // The vertices of VerticesW(pose) with y <= kOnGround, in order; the same arithmetic,
-  // with x worked out only for those.
   std::vector<Contact> GroundContacts(const Vec3& pose) const {
-    const double c = std::cos(pose.z()), s = std::sin(pose.z());
     std::vector<Contact> out;
-    for (const Vec2& p : s_.polygon.vertices()) {
-      const double y = s * p.x() + c * p.y() + pose.y();
-      if (y <= kOnGround) {
-        out.push_back(Contact{Vec2(c * p.x() - s * p.y() + pose.x(), y), Vec2(0, 1), s_.mu_ground});
-      }
+    for (const Vec2& v : VerticesW(pose)) {
+      if (v.y() <= kOnGround) out.push_back(Contact{v, Vec2(0, 1), s_.mu_ground});
     }
     return out;
   }
@@ -260,36 +264,40 @@ class Procedure {
   // order and comparisons, so the result is the same to the last bit.
   double SwitchAngle(const Vec2& pivot_W, int* landing) const {
     double best = INFINITY;
-    std::vector<Vec2> ds = VerticesW(pose_);
+    const std::vector<Vec2>& vertices = VerticesW(pose_);
     const int n = s_.polygon.size();
-    // 0: skipped as before (the pivot, or too close to it), 1: phi to be computed.
-    std::vector<char> use(static_cast<std::size_t>(n), 0);
+    // Vertex i from the pivot, and whether it is looked at (not the pivot, nor within
+    // 1e-12 of it). |d| as rounded is at least |d.x| (1 - 2 eps), so no square root is
+    // needed to know that it is not below 1e-12 when a coordinate is at least 2e-12.
+    const auto from_pivot = [&](int i) { return Vec2(vertices[static_cast<std::size_t>(i)] - pivot_W); };
+    const auto looked_at = [&](int i, const Vec2& d) {
+      return i != pivot_ && (std::abs(d.x()) >= 2e-12 || std::abs(d.y()) >= 2e-12 || !(d.norm() < 1e-12));
+    };
     int ref = -1;
+    Vec2 d_ref = Vec2::Zero();
     bool prune = true;
     for (int i = 0; i < n; ++i) {
-      if (i == pivot_) continue;
-      Vec2& d = ds[static_cast<std::size_t>(i)];
-      d -= pivot_W;
-      if (d.norm() < 1e-12) continue;
-      use[static_cast<std::size_t>(i)] = 1;
+      const Vec2 d = from_pivot(i);
+      if (!looked_at(i, d)) continue;
       if (!(std::abs(d.x()) < 1e150 && std::abs(d.y()) < 1e150)) prune = false;
       const bool surely_valid = d.y() > 0 && (d.x() >= 0 || d.y() >= 1e-6 * -d.x());
-      if (surely_valid && (ref < 0 || Cross(ds[static_cast<std::size_t>(ref)], d) > 0)) ref = i;
+      if (surely_valid && (ref < 0 || Cross(d_ref, d) > 0)) {
+        ref = i;
+        d_ref = d;
+      }
     }
     const auto phi_of = [](const Vec2& d) { return kPi - std::atan2(std::max(d.y(), 0.0), d.x()); };
     double phi_ref = 0.0;
-    Vec2 d_ref = Vec2::Zero();
     double norm1_ref = 0.0;
     if (prune && ref >= 0) {
-      d_ref = ds[static_cast<std::size_t>(ref)];
       phi_ref = phi_of(d_ref);
       norm1_ref = std::abs(d_ref.x()) + std::abs(d_ref.y());
     } else {
       ref = -1;
     }
     for (int i = 0; i < n; ++i) {
-      if (!use[static_cast<std::size_t>(i)]) continue;
-      const Vec2& d = ds[static_cast<std::size_t>(i)];
+      const Vec2 d = from_pivot(i);
+      if (!looked_at(i, d)) continue;
       double phi;
       if (i == ref) {
         phi = phi_ref;
@@ -380,13 +388,16 @@ class Procedure {
   }
 
   // The open arc finger 2 sweeps is outside the object and above the ground.
+  // (Both tests are pure, so the cheap one goes first; the height is ToWorld's y with
+  // the sine and cosine of the pose worked out once.)
   bool ArcIsFree(const Vec3& pose, double start, double swing) const {
+    const double c = std::cos(pose.z()), s = std::sin(pose.z());
     const int samples = std::max(8, static_cast<int>(std::ceil(std::abs(swing) / 0.005)));
     for (int k = 1; k < samples; ++k) {
       const double a = start + swing * k / samples;
       const Vec2 p_B = f1_.p_B + s_.delta * Vec2(std::cos(a), std::sin(a));
+      if (s * p_B.x() + c * p_B.y() + pose.y() < s_.finger_radius) return false;
       if (s_.polygon.ContainsStrictly(p_B, 0.0)) return false;
-      if (ToWorld(pose, p_B).y() < s_.finger_radius) return false;
     }
     return true;
   }
@@ -484,6 +495,10 @@ class Procedure {
   int pivot_;
   Finger f1_, f2_;
   Criteria c_;
+  // VerticesW's last answer and its pose.
+  mutable std::vector<Vec2> vertices_W_;
+  mutable Vec3 vertices_pose_ = Vec3::Zero();
+  mutable bool vertices_cached_ = false;
 };
 
 // --- mirror images, for clockwise tipping -----------------------------------------
