@@ -43,7 +43,7 @@ std::string ToBinaryStl(const TriangleMesh& mesh);
 /// ASCII OFF text of a mesh.
 std::string ToOff(const TriangleMesh& mesh);
 
-/// Registers BM_AnalyticPlanBundled/<object> for each data/objects/*.yaml
+/// Registers BM_AnalyticPlanBundled/<object> and BM_OmplPlanBundled/<planner>/<object> for each data/objects/*.yaml
 /// (planning_bench.cc); called from main, since the list depends on the data folder.
 void RegisterBundledPlanBenchmarks();
 

@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_util.h"
+#include "tippick/planning/ompl_planner.h"
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
 #ifdef TIPPICK_BENCH_FLAGS
   benchmark::AddCustomContext("flags", TIPPICK_BENCH_FLAGS);
 #endif
+  tippick::SetOmplConsole(false);  // OMPL's per-plan info lines would drown the table
   tippick::bench::RegisterBundledPlanBenchmarks();
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

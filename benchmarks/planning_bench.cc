@@ -1,9 +1,10 @@
-// Antipodal search and the analytic planner on regular polygons and bundled objects.
-// The OMPL planners come later; they get their own BM_*Plan benchmarks next to these.
+// Antipodal search and the analytic planner on regular polygons and bundled objects;
+// the OMPL planners on the bundled objects.
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -18,6 +19,7 @@
 #include "tippick/io/object_file.h"
 #include "tippick/mechanics/antipodal.h"
 #include "tippick/planning/analytic_planner.h"
+#include "tippick/planning/ompl_planner.h"
 
 namespace tippick::bench {
 namespace {
@@ -155,6 +157,38 @@ void BM_AnalyticPlanBundled(benchmark::State& state, const std::string& path,
   state.SetLabel(PlanLabel(problem, CheckedPlan(path, problem)));
 }
 
+// One OMPL plan per iteration, seeds 1, 2, 3, ... (each a different search); the
+// counters give the median time per plan over the seeds and the fraction solved.
+void BM_OmplPlanBundled(benchmark::State& state, const std::string& path, const std::string& planner,
+                        const std::shared_ptr<std::optional<BundledCase>>& cache) {
+  if (!cache->has_value()) *cache = FindSolvableDelta(path);
+  const BundledCase& bundled = **cache;
+  if (!bundled.problem) {
+    state.SkipWithError(bundled.failure.c_str());
+    return;
+  }
+  OmplPlannerOptions options;
+  options.planner = planner;
+  options.time_limit = 2.0;
+  std::vector<double> times;
+  int solved = 0;
+  std::uint64_t seed = 0;
+  for (auto _ : state) {
+    options.seed = ++seed;
+    const auto start = std::chrono::steady_clock::now();
+    const Plan plan = PlanOmpl(*bundled.problem, options);
+    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    solved += plan.status == "solved";
+    benchmark::DoNotOptimize(plan.waypoints.data());
+  }
+  std::sort(times.begin(), times.end());
+  state.counters["median_ms"] = times.empty() ? 0.0 : 1e3 * times[times.size() / 2];
+  state.counters["solved"] = times.empty() ? 0.0 : static_cast<double>(solved) / times.size();
+  std::ostringstream label;
+  label << "delta " << bundled.problem->gripper.delta << " m, seeds 1.." << seed << ", limit 2 s";
+  state.SetLabel(label.str());
+}
+
 }  // namespace
 
 void RegisterBundledPlanBenchmarks() {
@@ -171,6 +205,12 @@ void RegisterBundledPlanBenchmarks() {
     auto cache = std::make_shared<std::optional<BundledCase>>();
     benchmark::RegisterBenchmark(name.c_str(), BM_AnalyticPlanBundled, file.string(), cache)
         ->Unit(benchmark::kMillisecond);
+    for (const char* planner : {"RRT", "KPIECE1", "PDST"}) {
+      const std::string ompl_name = std::string("BM_OmplPlanBundled/") + planner + "/" + file.stem().string();
+      benchmark::RegisterBenchmark(ompl_name.c_str(), BM_OmplPlanBundled, file.string(), std::string(planner), cache)
+          ->Unit(benchmark::kMillisecond)
+          ->Iterations(15);
+    }
   }
 }
 

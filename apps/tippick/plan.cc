@@ -37,6 +37,7 @@ struct PlanOptions {
   bool place = false;
   bool json = false;
   bool list_planners = false;
+  bool verbose = false;
 };
 
 void CheckCoefficient(const std::optional<double>& mu, const char* flag) {
@@ -97,7 +98,7 @@ int RunPlan(const PlanOptions& o) {
     options.time_limit = o.time_limit;
     options.seed = o.seed.value_or(1);
     SeedOmplOnce(options.seed);  // before OMPL makes its first generator
-    SetOmplConsole(false);
+    SetOmplConsole(o.verbose);
     plan = PlanOmpl(problem, options);
   }
   if (!o.output.empty()) WritePlanFile(plan, o.output);
@@ -147,6 +148,7 @@ void RegisterPlan(CLI::App& app, int& exit_code) {
   c->add_flag("--place", o->place, "plan a place instead of a pick");
   c->add_flag("--json", o->json, "print the summary as JSON");
   c->add_flag("--list-planners", o->list_planners, "print the accepted planner names and exit");
+  c->add_flag("--verbose", o->verbose, "let OMPL print its progress messages (on stderr)");
   c->callback([o, &exit_code] { exit_code = RunPlan(*o); });
 }
 

@@ -255,14 +255,15 @@ int CollisionWorld::Impl::GripperHit(const std::array<Vec2, 2>& fingers, const V
     }
   }
   for (const Part& part : parts) {
-    const fcl::Boxd box(part.size_along, part.size_across, 2.0 * kQueryHalfDepth);
-    const fcl::Transform3d X_WP = PlanarTransform(part.centre, angle);
     Box2 bounds;
     for (double sa : {-0.5, 0.5}) {
       for (double sc : {-0.5, 0.5}) {
         bounds.Add(part.centre + sa * part.size_along * along + sc * part.size_across * left);
       }
     }
+    if (bounds.lo.y() >= 0.0 && obstacles.empty()) continue;  // nothing it could touch
+    const fcl::Boxd box(part.size_along, part.size_across, 2.0 * kQueryHalfDepth);
+    const fcl::Transform3d X_WP = PlanarTransform(part.centre, angle);
     if (bounds.lo.y() < 0.0 && Overlap(box, X_WP, ground, fcl::Transform3d::Identity())) {
       return kGroundHit;
     }

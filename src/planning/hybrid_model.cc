@@ -368,6 +368,7 @@ struct Model::Impl {
       cur.pivot = pivot;
       cur.x = vertices[static_cast<std::size_t>(pivot)].x();
     }
+    const bool lift_at_start = LiftMargin(*f, Pose(cur)) >= -kMarginTol;
     double turned = 0.0;
     while (turned < total - 1e-12) {
       const Vec3 pose = Pose(cur);
@@ -388,7 +389,12 @@ struct Model::Impl {
         next.x = next_vertices[static_cast<std::size_t>(landing)].x();
       }
       const double margin = GraspedMargin(next, *f);
-      if (margin < -kMarginTol) return Broken(s);
+      if (margin < -kMarginTol) {
+        // A guard: the tip ends at the last state that holds (where a regrasp is due,
+        // or an obstacle is near); with no increment at all it is impossible.
+        if (turned == 0.0) return Broken(s);
+        break;
+      }
       if (trace) {
         // Type I while the CoM is right of the pivot, Type II once it is left.
         const bool com_right = ToWorld(next_pose, com_B).x() > pivot_W.x();
@@ -410,8 +416,21 @@ struct Model::Impl {
       turned += phi;
       cur = next;
       if (switching) break;  // the operation ends where the pivot switches
+      // Another guard: it ends where a lift becomes possible.
+      if (!lift_at_start && LiftMargin(*f, next_pose) >= -kMarginTol) break;
     }
     return cur;
+  }
+
+  // Lowest y of the arc of radius delta about a centre at height cy, from world angle
+  // a0 through the signed angle swing.
+  double LowestOnArc(double cy, double a0, double swing) const {
+    const double lo = std::min(a0, a0 + swing), hi = std::max(a0, a0 + swing);
+    // Does [lo, hi] contain -pi/2 + 2 pi k?
+    const double k = std::ceil((lo + kPi / 2) / (2 * kPi));
+    const bool bottom = -kPi / 2 + 2 * kPi * k <= hi;
+    const double s = bottom ? -1.0 : std::min(std::sin(lo), std::sin(hi));
+    return cy + problem.gripper.delta * s;
   }
 
   // A boundary point the moving finger reaches, swinging about the staying one.
@@ -484,19 +503,25 @@ struct Model::Impl {
     const double landed = GraspedMargin(out, *g);
     if (landed < -kMarginTol) return Broken(s);
 
-    // The swing: the moving finger outside the object and above the ground, the
-    // gripper clear of obstacles, sampled finely (at most 0.005 rad apart).
+    // The swing. Outside the object: the arc ends at the next crossing of the circle
+    // with the boundary, so its interior is all inside or all outside; its midpoint
+    // tells. Above the ground: the arc's lowest point, in closed form. The gripper
+    // clear of obstacles and the ground: at the recorded waypoints, the density every
+    // plan is collision-checked at.
     const double per = std::min(options.max_rotation, options.max_travel / problem.gripper.delta);
     const int record_n = std::max(1, static_cast<int>(std::ceil(std::abs(landing->swing) / per)));
-    const int check_n = std::max(8, static_cast<int>(std::ceil(std::abs(landing->swing) / 0.005)));
     const double start = Angle(move.p_B - stay.p_B);
     const Vec2 stay_W = ToWorld(pose, stay.p_B);
-    for (int k = 1; k < check_n; ++k) {
-      const double a = start + landing->swing * k / check_n;
-      const Vec2 p_B = stay.p_B + problem.gripper.delta * Vec2(std::cos(a), std::sin(a));
-      if (poly.ContainsStrictly(p_B, 0.0)) return Broken(s);
-      const Vec2 p_W = ToWorld(pose, p_B);
-      if (!AboveGround(p_W)) return Broken(s);
+    auto swung = [&](int k, int of) {
+      const double a = start + landing->swing * k / of;
+      return Vec2(stay.p_B + problem.gripper.delta * Vec2(std::cos(a), std::sin(a)));
+    };
+    if (poly.ContainsStrictly(swung(1, 2), 0.0)) return Broken(s);
+    if (LowestOnArc(stay_W.y(), start + pose.z(), landing->swing) < problem.gripper.finger_radius - 1e-12) {
+      return Broken(s);
+    }
+    for (int k = 1; k < record_n; ++k) {
+      const Vec2 p_W = ToWorld(pose, swung(k, record_n));
       if (about_finger1 ? Collides(pose, stay_W, p_W, false) : Collides(pose, p_W, stay_W, false)) {
         return Broken(s);
       }
@@ -509,8 +534,7 @@ struct Model::Impl {
       step.to_edge = landing->point.edge;
       AddStep(trace, step);
       for (int k = 1; k < record_n; ++k) {
-        const double a = start + landing->swing * k / record_n;
-        const Vec2 p_W = ToWorld(pose, stay.p_B + problem.gripper.delta * Vec2(std::cos(a), std::sin(a)));
+        const Vec2 p_W = ToWorld(pose, swung(k, record_n));
         if (about_finger1) {
           Record(trace, pose, *f, stay_W, p_W, Phase::kOnlyFinger1, hold);
         } else {
