@@ -308,15 +308,21 @@ struct Model::Impl {
     const int modes = static_cast<int>(Circle(f1.p_B, f1.s).size());
     if (modes == 0) return Broken(s);
     out.grasp = std::min({modes - 1, kMaxModes - 1, static_cast<int>(std::floor((c.b + 1) / 2 * modes))});
+    return Approached(out, trace) ? out : Broken(s);
+  }
+
+  // A grasped resting state as the end of an approach: valid, and recorded.
+  bool Approached(const State& out, Trace* trace) const {
+    if (out.pivot >= n) return false;
     const std::optional<Fingers> f = FingersOf(out);
-    if (!f) return Broken(s);
+    if (!f) return false;
     const double margin = GraspedMargin(out, *f);
-    if (margin < -kMarginTol) return Broken(s);
+    if (margin < -kMarginTol) return false;
     PlanStep step;
     step.kind = "approach";
     AddStep(trace, step);
     RecordAt(trace, out, *f, Phase::kBoth, margin);
-    return out;
+    return true;
   }
 
   // Largest rotation about pivot_W that keeps the object's origin and the fingers
@@ -651,6 +657,33 @@ std::vector<State> Model::StartStates() const {
   }
   return out;
 }
+
+std::vector<State> Model::GraspedStartStates(const std::vector<State>& starts) const {
+  const Impl& m = *impl_;
+  std::vector<State> out;
+  const std::vector<AntipodalPair> pairs = FindAntipodalPairs(m.poly, m.problem.gripper.delta, m.problem.mu_finger);
+  for (const State& start : starts) {
+    for (const AntipodalPair& pair : pairs) {
+      for (int assign = 0; assign < 2; ++assign) {
+        const Vec2 p1 = assign == 0 ? pair.point_a : pair.point_b;
+        const Vec2 p2 = assign == 0 ? pair.point_b : pair.point_a;
+        const int e1 = assign == 0 ? pair.edge_a : pair.edge_b;
+        State s = start;
+        s.u = m.cumulative[static_cast<std::size_t>(e1)] + (p1 - m.poly.vertex(e1)).norm();
+        const Impl::BoundaryPoint f1 = m.AtArc(s.u);
+        const std::vector<Impl::BoundaryPoint> modes = m.Circle(f1.p_B, f1.s);
+        s.grasp = kBroken;
+        for (std::size_t k = 0; k < modes.size() && k < static_cast<std::size_t>(kMaxModes); ++k) {
+          if ((modes[k].p_B - p2).norm() < 1e-8) s.grasp = static_cast<int>(k);
+        }
+        if (s.grasp != kBroken && m.Approached(s, nullptr)) out.push_back(s);
+      }
+    }
+  }
+  return out;
+}
+
+bool Model::RecordApproach(const State& s, Trace* trace) const { return impl_->Approached(s, trace); }
 
 double Model::GoalDistance(const State& s) const {
   if (IsLifted(s)) return 0.0;

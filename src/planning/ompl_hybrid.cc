@@ -347,7 +347,9 @@ HybridSetup::HybridSetup(const PlanningProblem& problem, const hybrid::ModelOpti
   setup_->setGoal(std::make_shared<LiftedGoal>(si, model, starts.empty() ? State{} : starts.front(), Fold(seed, 4000)));
   // Plan length in operations (SST asks for an objective; the others ignore it).
   setup_->getProblemDefinition()->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
-  for (const State& s : starts) {
+  std::vector<State> all_starts = starts;
+  for (const State& s : model.GraspedStartStates(starts)) all_starts.push_back(s);
+  for (const State& s : all_starts) {
     ob::ScopedState<> start(space);
     WriteState(s, start.get());
     setup_->getProblemDefinition()->addStartState(start);
@@ -416,6 +418,8 @@ std::string HybridSetup::ToPlan(const oc::PathControl& path, bool simplify, Plan
   // last one lifted.
   auto replay = [&](const std::vector<Control>& list, hybrid::Trace* trace) {
     State s = start;
+    // A grasped start (an antipodal grasp offered to the search) begins with its approach.
+    if (start.grasp != hybrid::kNoGrasp && !model.RecordApproach(start, trace)) return false;
     for (const Control& c : list) {
       s = model.Apply(s, c, trace);
       if (!model.IsValid(s)) return false;

@@ -86,6 +86,16 @@ class Model {
   /// placed on its first start edge overlaps an obstacle.
   std::vector<State> StartStates() const;
 
+  /// The analytic planner's grasps on the given (resting, ungrasped) starts: each
+  /// antipodal pair at the gripper's delta (FindAntipodalPairs), both finger
+  /// assignments, where the grasped state is valid. Extra start states that spare
+  /// the search from hitting these narrow grasps by chance.
+  std::vector<State> GraspedStartStates(const std::vector<State>& starts) const;
+
+  /// For a grasped resting state: true when it is valid, and then records the
+  /// approach to it (the plan's first step and waypoint) into `trace`.
+  bool RecordApproach(const State& s, Trace* trace) const;
+
   /// Object pose (x, y, theta) of a state.
   Vec3 Pose(const State& s) const;
   bool IsLifted(const State& s) const { return s.pivot >= vertex_count(); }
@@ -98,16 +108,14 @@ class Model {
   bool IsValid(const State& s) const;
 
   /// 0 for a lifted state; otherwise a rough distance to a lift: the smallest angle
-  /// (rad) of a finger normal from the vertical, plus 1 with no grasp.
+  /// (rad) of a finger normal from the vertical, 1 + pi with no grasp.
   double GoalDistance(const State& s) const;
 
   /// Executes one operation from a valid state. Returns the state it ends in, or a
   /// state with grasp = kBroken when the operation is impossible or would pass through
-  /// an invalid state. With `trace`, appends its steps and dense waypoints.
+  /// an invalid state. With `trace`, appends its steps and dense waypoints (the
+  /// approach records the plan's first waypoint).
   State Apply(const State& s, const Control& c, Trace* trace = nullptr) const;
-
-  /// The first waypoint of a plan from start state s (the approach, fingers on).
-  void RecordApproach(const State& s, Trace* trace) const;
 
  private:
   struct Impl;
