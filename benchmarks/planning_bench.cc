@@ -104,7 +104,8 @@ void BM_AnalyticPlan(benchmark::State& state) {
 BENCHMARK(BM_AnalyticPlan)->RangeMultiplier(2)->Range(8, 1024)->Unit(benchmark::kMillisecond);
 
 // A bundled object at the first finger distance (10..150 mm, 0.5 mm steps) with
-// antipodal pairs at which the analytic planner solves it; friction as the CLI sets it.
+// antipodal pairs at which the analytic planner solves it without relying on the
+// fingers squeezing (the OMPL search never does); friction as the CLI sets it.
 struct BundledCase {
   std::optional<PlanningProblem> problem;  ///< empty when none solves or the file fails
   std::string failure;                     ///< why, when problem is empty
@@ -126,14 +127,15 @@ BundledCase FindSolvableDelta(const std::string& path) {
         continue;
       }
       ++tried;
-      const Plan plan = PlanAnalytic(problem);
-      if (plan.status == "solved") {
+      AnalyticPlanInfo info;
+      const Plan plan = PlanAnalytic(problem, AnalyticPlannerOptions{}, &info);
+      if (plan.status == "solved" && info.squeeze_free) {
         result.problem = problem;
         return result;
       }
       last_reason = plan.reason;
     }
-    result.failure = "no finger distance in 10..150 mm solves (" + std::to_string(tried) +
+    result.failure = "no finger distance in 10..150 mm solves squeeze-free (" + std::to_string(tried) +
                      " with antipodal pairs tried; last: " + last_reason + ")";
   } catch (const InputError& e) {
     result.failure = e.what();

@@ -33,23 +33,18 @@
 #include "tippick/errors.h"
 #include "tippick/mechanics/antipodal.h"
 #include "tippick/mechanics/equilibrium.h"
+#include "planning/quasistatic.h"
 #include "tippick/planning/verify.h"
 
 namespace tippick {
 namespace {
 
-constexpr double kOnGround = 1e-9;        // m: a vertex this close to y = 0 touches
-constexpr double kMarginTol = 1e-9;       // m: equilibrium margin that still counts
-constexpr double kAngularSpeed = 0.5;     // rad/s, nominal, for waypoint times
-constexpr double kLinearSpeed = 0.02;     // m/s, nominal, for waypoint times
-
-double Wrap(double a) {
-  while (a > kPi) a -= 2 * kPi;
-  while (a <= -kPi) a += 2 * kPi;
-  return a;
-}
-
-double Angle(const Vec2& v) { return std::atan2(v.y(), v.x()); }
+using quasistatic::Angle;
+using quasistatic::kAngularSpeed;
+using quasistatic::kLinearSpeed;
+using quasistatic::kMarginTol;
+using quasistatic::kOnGround;
+using quasistatic::Wrap;
 
 double Cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 

@@ -429,14 +429,23 @@ std::string HybridSetup::ToPlan(const oc::PathControl& path, bool simplify, Plan
   if (!replay(ops, nullptr)) return "internal error: the search's path does not replay in the model";
   const int found = static_cast<int>(ops.size());
   if (simplify) {
-    // Greedy: drop each operation the rest of the plan does not need.
-    for (std::size_t i = 0; i < ops.size();) {
-      std::vector<Control> shorter = ops;
-      shorter.erase(shorter.begin() + static_cast<long>(i));
-      if (replay(shorter, nullptr)) {
-        ops = std::move(shorter);
-      } else {
-        ++i;
+    // Greedy, deterministic: drop runs of operations the rest of the plan does not
+    // need, longer runs first (a tip and the tip back are only dropped together),
+    // until no run can go.
+    constexpr std::size_t kLongestRun = 6;
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (std::size_t run = std::min(kLongestRun, ops.size()); run >= 1; --run) {
+        for (std::size_t i = 0; i + run <= ops.size();) {
+          std::vector<Control> shorter = ops;
+          shorter.erase(shorter.begin() + static_cast<long>(i), shorter.begin() + static_cast<long>(i + run));
+          if (replay(shorter, nullptr)) {
+            ops = std::move(shorter);
+            changed = true;
+          } else {
+            ++i;
+          }
+        }
       }
     }
   }

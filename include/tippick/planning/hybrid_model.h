@@ -113,7 +113,9 @@ class Model {
 
   /// Executes one operation from a valid state. Returns the state it ends in, or a
   /// state with grasp = kBroken when the operation is impossible or would pass through
-  /// an invalid state. With `trace`, appends its steps and dense waypoints (the
+  /// an invalid state. A tip is the exception: it ends early at a guard (where the
+  /// pivot switches, where the next increment would be invalid, or where a lift
+  /// becomes possible) and is kBroken only when its first increment is invalid. With `trace`, appends its steps and dense waypoints (the
   /// approach records the plan's first waypoint).
   State Apply(const State& s, const Control& c, Trace* trace = nullptr) const;
 
