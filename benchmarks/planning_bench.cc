@@ -211,7 +211,8 @@ void RegisterBundledPlanBenchmarks() {
       const std::string ompl_name = std::string("BM_OmplPlanBundled/") + planner + "/" + file.stem().string();
       benchmark::RegisterBenchmark(ompl_name.c_str(), BM_OmplPlanBundled, file.string(), std::string(planner), cache)
           ->Unit(benchmark::kMillisecond)
-          ->Iterations(15);
+          ->Iterations(15)
+          ->Repetitions(1);  // the 15 seeds are the sample; the counters carry the median
     }
   }
 }
