@@ -784,12 +784,12 @@ Plan PlanAnalytic(const PlanningProblem& problem, const AnalyticPlannerOptions& 
         if (problem.task == "place") ReverseIntoPlace(candidate);
         const VerifyReport report = VerifyPlan(candidate);
         if (!report.valid) return "plan failed verification: " + report.violation;
-        if (has_obstacles) {
-          for (std::size_t k = 0; k < candidate.waypoints.size(); ++k) {
-            const WaypointCollision hit =
-                world.WaypointCollides(candidate, candidate.waypoints[k], problem.gripper_body);
-            if (hit) return "at waypoint " + std::to_string(k) + " the " + hit.Describe();
-          }
+        // Collisions with the obstacles, and of the gripper's bar and shafts with the
+        // ground (also on a bare table).
+        for (std::size_t k = 0; k < candidate.waypoints.size(); ++k) {
+          const WaypointCollision hit =
+              world.WaypointCollides(candidate, candidate.waypoints[k], problem.gripper_body);
+          if (hit) return "at waypoint " + std::to_string(k) + " the " + hit.Describe();
         }
         return std::nullopt;
       };

@@ -192,9 +192,10 @@ struct Model::Impl {
     return std::abs(Wrap(Angle(Rotate(pose.z(), poly.InwardNormal(f.edge))) - kPi / 2));
   }
 
-  double LiftMargin(const Fingers& f, const Vec3& pose) const {
+  // `fraction` of the friction cone's half-angle bounds the under finger's tilt.
+  double LiftMargin(const Fingers& f, const Vec3& pose, double fraction) const {
     double best = -INFINITY;
-    const double max_tilt = options.lift_cone_fraction * alpha + 1e-12;
+    const double max_tilt = fraction * alpha + 1e-12;
     for (int under = 0; under < 2; ++under) {
       const BoundaryPoint& a = under == 0 ? f.f1 : f.f2;
       const BoundaryPoint& b = under == 0 ? f.f2 : f.f1;
@@ -227,7 +228,8 @@ struct Model::Impl {
     for (const Vec2& v : vertices) {
       if (v.y() < -kOnGround) return -INFINITY;
     }
-    const double margin = s.pivot >= n ? LiftMargin(f, pose) : TipMargin(GroundContacts(vertices), f, pose);
+    const double margin =
+        s.pivot >= n ? LiftMargin(f, pose, options.lift_cone_fraction) : TipMargin(GroundContacts(vertices), f, pose);
     if (margin < -kMarginTol) return margin;
     if (Collides(pose, f1_W, f2_W)) return -INFINITY;
     return margin;
@@ -369,7 +371,11 @@ struct Model::Impl {
       cur.pivot = pivot;
       cur.x = vertices[static_cast<std::size_t>(pivot)].x();
     }
-    const bool lift_at_start = LiftMargin(*f, Pose(cur)) >= -kMarginTol;
+    // Lift guards: where a lift with the under finger's normal inside half its cone,
+    // and inside the allowed fraction of it, first becomes possible.
+    const double guard_fractions[2] = {0.5 * options.lift_cone_fraction, options.lift_cone_fraction};
+    bool lift_at_start[2];
+    for (int g = 0; g < 2; ++g) lift_at_start[g] = LiftMargin(*f, Pose(cur), guard_fractions[g]) >= -kMarginTol;
     double turned = 0.0;
     while (turned < total - 1e-12) {
       const Vec3 pose = Pose(cur);
@@ -418,7 +424,11 @@ struct Model::Impl {
       cur = next;
       if (switching) break;  // the operation ends where the pivot switches
       // Another guard: it ends where a lift becomes possible.
-      if (!lift_at_start && LiftMargin(*f, next_pose) >= -kMarginTol) break;
+      bool lift_guard = false;
+      for (int g = 0; g < 2; ++g) {
+        lift_guard = lift_guard || (!lift_at_start[g] && LiftMargin(*f, next_pose, guard_fractions[g]) >= -kMarginTol);
+      }
+      if (lift_guard) break;
     }
     return cur;
   }

@@ -1163,7 +1163,10 @@ TEST_CASE("lift: refused with the fingers on the sides, done with a finger under
   const double delta = 0.052;
   const double y1 = 0.06, y2 = 0.06 - std::sqrt(delta * delta - kW * kW);
   const PlanningProblem problem = MakeProblem(Box(), delta);
-  const ModelOptions options;
+  ModelOptions options;
+  // Lifts within half the cone; tips then also stop at a quarter of it, which comes
+  // later here (84 degrees) than anything below.
+  options.lift_cone_fraction = 0.5;
   const Model model(problem, options);
   const State start = model.StartStates().front();
   CHECK(model.GoalDistance(start) == Approx(1 + kPi).margin(1e-15));  // no grasp: 1 + pi
@@ -1279,7 +1282,8 @@ TEST_CASE("a sequence of operations ending lifted is a plan the verifier accepts
   const double side = std::sqrt(delta * delta - kW * kW);
   const double y1 = 0.06, y2 = y1 - side;
   const PlanningProblem problem = MakeProblem(Box(), delta);
-  const ModelOptions options;
+  ModelOptions options;
+  options.lift_cone_fraction = 0.5;  // the tip guards below are those of half the cone
   const Model model(problem, options);
   const double degree = kPi / 180;
   Trace trace;
