@@ -73,7 +73,17 @@ struct Setup {
   Vec2 com_B;
   double mass, gravity, delta, finger_radius, mu_ground, mu_finger;
   AnalyticPlannerOptions options;
+  GripperGeometry gripper_body;
+  bool mirrored = false;   ///< the mirror image (clockwise tipping)
+  bool obstacles = false;  ///< the scene has obstacles
 };
+
+// The bare ground, for the gripper-body check while a run records (the ground is
+// the same in the mirror image; obstacles are checked on the finished plan).
+const CollisionWorld& BareGround() {
+  static const CollisionWorld world;
+  return world;
+}
 
 /// How demanding a run of the procedure is about equilibrium (see the file comment).
 struct Criteria {
@@ -102,9 +112,10 @@ class Procedure {
     double turned = 0.0;
     const double alpha = c_.lift_tilt;
     for (int guard = 0; guard < 200000; ++guard) {
+      if (ground_hit_) return ground_hit_;
       const double tilt = Wrap(Angle(NormalW(f1_, pose_)) - kPi / 2);  // finger 1 normal vs up
       if (std::abs(tilt) <= alpha + 1e-12) {
-        if (TryLift()) return std::nullopt;
+        if (TryLift()) return ground_hit_;
         if (tilt >= alpha - 1e-12) {
           return "no grasp holds the object off the ground while finger 1 is under it";
         }
@@ -464,6 +475,22 @@ class Procedure {
     w.step = static_cast<int>(steps.size()) - 1;
     w.object_pose = pose_;
     w.fingers = {FingerW(f1_, pose_), FingerW(f2_, pose_)};
+    // Fail fast on a bare table: a gripper body in the ground dooms the run (every
+    // plan is checked again in the real world when it is finished; with obstacles
+    // only then, so that a reason names the obstacle in the way first).
+    if (!ground_hit_ && !s_.obstacles) {
+      // In the real world: with the CoM on the finger line the bar goes to the left of
+      // finger 1 -> finger 2, which a mirror would flip.
+      std::array<Vec2, 2> fingers = w.fingers;
+      Vec2 com = ToWorld(pose_, s_.com_B);
+      if (s_.mirrored) {
+        for (Vec2& f : fingers) f.x() = -f.x();
+        com.x() = -com.x();
+      }
+      if (BareGround().GripperBodyCollides(fingers, com, s_.finger_radius, s_.gripper_body)) {
+        ground_hit_ = "the gripper body hits the ground at " + Num(pose_.z() * 180 / kPi) + " deg";
+      }
+    }
     if (phase != Phase::kLift) {
       for (const Contact& c : GroundContacts(pose_)) {
         w.contacts.push_back(PlanContact{"ground", c.p_W, c.n_W, c.mu});
@@ -490,6 +517,7 @@ class Procedure {
   int pivot_;
   Finger f1_, f2_;
   Criteria c_;
+  std::optional<std::string> ground_hit_;  // set by Record when the gripper body is in the ground
   // VerticesW's last answer and its pose.
   mutable std::vector<Vec2> vertices_W_;
   mutable Vec3 vertices_pose_ = Vec3::Zero();
@@ -771,7 +799,8 @@ Plan PlanAnalytic(const PlanningProblem& problem, const AnalyticPlannerOptions& 
       const int rest_i = cw ? MirrorVertex(rest.end_vertex, n) : rest.index;
       const int rest_j = cw ? MirrorVertex(rest.index, n) : rest.end_vertex;
       const Setup setup{mirrored_or_not, com_B, object.mass, problem.gravity, problem.gripper.delta,
-                        problem.gripper.finger_radius, problem.mu_ground, problem.mu_finger, options};
+                        problem.gripper.finger_radius, problem.mu_ground, problem.mu_finger, options,
+                        problem.gripper_body, cw, has_obstacles};
       if (cw && !mirrored_pairs) {
         mirrored_pairs = FindAntipodalPairs(setup.polygon, setup.delta, setup.mu_finger);
       }
