@@ -160,7 +160,7 @@ void BM_AnalyticPlanBundled(benchmark::State& state, const std::string& path,
 }
 
 // One OMPL plan per iteration, seeds 1, 2, 3, ... (each a different search); the
-// counters give the median time per plan over the seeds and the fraction solved.
+// label gives the median time per plan over the seeds and how many solved.
 void BM_OmplPlanBundled(benchmark::State& state, const std::string& path, const std::string& planner,
                         const std::shared_ptr<std::optional<BundledCase>>& cache) {
   if (!cache->has_value()) *cache = FindSolvableDelta(path);
@@ -183,11 +183,12 @@ void BM_OmplPlanBundled(benchmark::State& state, const std::string& path, const 
     solved += plan.status == "solved";
     benchmark::DoNotOptimize(plan.waypoints.data());
   }
+  // The median and the solved count go into the label: Google Benchmark 1.7's CSV
+  // reporter aborts when some benchmarks have counters and others not.
   std::sort(times.begin(), times.end());
-  state.counters["median_ms"] = times.empty() ? 0.0 : 1e3 * times[times.size() / 2];
-  state.counters["solved"] = times.empty() ? 0.0 : static_cast<double>(solved) / times.size();
   std::ostringstream label;
-  label << "delta " << bundled.problem->gripper.delta << " m, seeds 1.." << seed << ", limit 2 s";
+  label << "median_ms=" << (times.empty() ? 0.0 : 1e3 * times[times.size() / 2]) << " solved=" << solved << "/"
+        << times.size() << " delta=" << 1e3 * bundled.problem->gripper.delta << "mm limit=2s";
   state.SetLabel(label.str());
 }
 
