@@ -6,7 +6,9 @@
 # surface and task (`tippick plan OBJECT --delta D --surface S [--place]`, exit 0):
 # no object file gives the real gripper opening, so it is the smallest delta in
 # 0.5 mm steps from 20 to 150 mm whose plan does NOT rely on the fingers squeezing
-# (no "NOTE: relies on the fingers squeezing" from `tippick plan`). The DVD and the
+# (no "NOTE: relies on the fingers squeezing" from `tippick plan`; re-checked after
+# the gripper body became checked against the ground: rows 4 and 24 moved to 50 and
+# 72 mm, rows 30 and 31 have no such delta and keep 34.5 mm). The DVD and the
 # index cards (14 and 16 mm thick) solve only below 20 mm, so their sweep went on
 # down from 10 mm. Finger friction and rest edge are the object files' (0.5; edge 0
 # for polygons, the planner's choice for meshes). Comment per case: table row,
@@ -24,8 +26,8 @@ cases:
   - {name: aluminium_8020_rubber_pick, object: ../objects/aluminium_8020.yaml, delta: 0.0255, surface: rubber}
   # row 3: #3 Metal bar, picking, DD arm, rubber: 5/5; delta 25.5 mm
   - {name: metal_bar_rubber_pick, object: ../objects/metal_bar.yaml, delta: 0.0255, surface: rubber}
-  # row 4: #4 Bottle brush, picking, DD arm, rubber: 2/5; delta 45.5 mm; smaller deltas that solve (from 39 mm) need squeezing
-  - {name: bottle_brush_rubber_pick, object: ../objects/bottle_brush.yaml, delta: 0.0455, surface: rubber}
+  # row 4: #4 Bottle brush, picking, DD arm, rubber: 2/5; delta 50 mm; smaller deltas that solve (from 39 mm) need squeezing
+  - {name: bottle_brush_rubber_pick, object: ../objects/bottle_brush.yaml, delta: 0.0500, surface: rubber}
   # row 5: #5 Oil can, picking, DD arm, rubber: 1/5; delta 60.5 mm; smaller deltas that solve (from 60 mm) need squeezing
   - {name: oil_can_rubber_pick, object: ../objects/oil_can.yaml, delta: 0.0605, surface: rubber}
   # row 6: #6 Potato chip carton, picking, DD arm, rubber: 3/5; delta 60.5 mm; smaller deltas that solve (from 60 mm) need squeezing
@@ -64,8 +66,8 @@ cases:
   - {name: dvd_rubber_pick, object: ../objects/dvd.yaml, delta: 0.0145, surface: rubber}
   # row 23: #9 Pencil case, picking, DD arm, rubber: 2/5; delta 40.5 mm; smaller deltas that solve (from 40 mm) need squeezing
   - {name: pencil_case_rubber_pick, object: ../objects/pencil_case.yaml, delta: 0.0405, surface: rubber}
-  # row 24: #10 Sip cup, picking, DD arm, rubber: 3/5; delta 71.5 mm; smaller deltas that solve (from 63.5 mm) need squeezing
-  - {name: sip_cup_rubber_pick, object: ../objects/sip_cup.yaml, delta: 0.0715, surface: rubber}
+  # row 24: #10 Sip cup, picking, DD arm, rubber: 3/5; delta 72 mm; smaller deltas that solve (from 63.5 mm) need squeezing
+  - {name: sip_cup_rubber_pick, object: ../objects/sip_cup.yaml, delta: 0.0720, surface: rubber}
   # row 25: #11 Index cards, picking, DD arm, rubber: 2/5; delta 16.5 mm; smaller deltas that solve (from 16 mm) need squeezing; BELOW the 20 mm sweep floor: nothing from 20 to 150 mm solves
   - {name: index_cards_rubber_pick, object: ../objects/index_cards.yaml, delta: 0.0165, surface: rubber}
   # row 26: #12 Wool spool, picking, DD arm, rubber: 5/5; delta 56 mm
@@ -76,9 +78,9 @@ cases:
   - {name: water_bottle_carpet_pick, object: ../objects/water_bottle.yaml, delta: 0.04, surface: carpet}
   # row 29: #15 Conic glass container, picking, Sawyer, carpet: 4/5; delta 66 mm; smaller deltas that solve (from 60.5 mm) need squeezing
   - {name: conic_glass_container_carpet_pick, object: ../objects/conic_glass_container.yaml, delta: 0.066, surface: carpet}
-  # row 30: #16 ABS cone, picking, DD arm, carpet: 3/5; delta 34.5 mm; smaller deltas that solve (from 20 mm) need squeezing
+  # row 30: #16 ABS cone, picking, DD arm, carpet: 3/5; delta 34.5 mm; smaller deltas that solve (from 20 mm) need squeezing; since the gripper body is checked against the ground no delta in 10..150 mm plans it without squeezing: the analytic planner plans it in the paper's model (NOTE), the OMPL planners (never squeezing) do not
   - {name: abs_cone_carpet_pick, object: ../objects/abs_cone.yaml, delta: 0.0345, surface: carpet}
-  # row 31: #16 ABS cone, picking, Sawyer, carpet: 4/5; delta 34.5 mm; smaller deltas that solve (from 20 mm) need squeezing
+  # row 31: #16 ABS cone, picking, Sawyer, carpet: 4/5; delta 34.5 mm; smaller deltas that solve (from 20 mm) need squeezing; since the gripper body is checked against the ground no delta in 10..150 mm plans it without squeezing: the analytic planner plans it in the paper's model (NOTE), the OMPL planners (never squeezing) do not
   - {name: abs_cone_carpet_pick_sawyer, object: ../objects/abs_cone.yaml, delta: 0.0345, surface: carpet}
   # row 32: #17 Pasta carton, picking, Sawyer, carpet: 4/5; delta 75.5 mm; smaller deltas that solve (from 75 mm) need squeezing
   - {name: pasta_carton_carpet_pick, object: ../objects/pasta_carton.yaml, delta: 0.0755, surface: carpet}
