@@ -183,8 +183,12 @@ if(TIPPICK_BUILD_BENCHMARKS)
     benchmarks/equilibrium_bench.cc
     benchmarks/planning_bench.cc
     benchmarks/mesh_bench.cc
+    benchmarks/geometric_bench.cc
   )
-  target_link_libraries(tippick_microbench PRIVATE tippick benchmark::benchmark)
+  target_link_libraries(tippick_microbench PRIVATE tippick benchmark::benchmark ${TIPPICK_OMPL_LIBRARY})
+  # geometric_bench.cc builds on the library's private OMPL setup (src/planning/ompl_hybrid.h).
+  target_include_directories(tippick_microbench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_include_directories(tippick_microbench SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
   string(TOUPPER "${CMAKE_BUILD_TYPE}" TIPPICK_BENCH_CONFIG)
   target_compile_definitions(tippick_microbench PRIVATE
     TIPPICK_BENCH_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
