@@ -720,19 +720,7 @@ Plan PlanAnalytic(const PlanningProblem& problem, const AnalyticPlannerOptions& 
   const Polygon& poly = object.polygon;
   const int n = poly.size();
 
-  Plan plan;
-  plan.task = problem.task;
-  plan.planner = "analytic";
-  plan.seed = 0;
-  plan.object_name = object.name;
-  plan.polygon = poly.vertices();
-  plan.com = object.com;
-  plan.mass = object.mass;
-  plan.delta = problem.gripper.delta;
-  plan.finger_radius = problem.gripper.finger_radius;
-  plan.mu_ground = problem.mu_ground;
-  plan.mu_finger = problem.mu_finger;
-  plan.gravity = problem.gravity;
+  Plan plan = PlanSkeleton(problem, "analytic", 0);
 
   const std::vector<RestingEdge> resting = StableRestingEdges(poly, object.com);
   if (resting.empty()) ThrowInvalidData(object.name + ": the object has no stable resting edge");

@@ -388,21 +388,7 @@ ob::PlannerPtr HybridSetup::MakePlanner(const std::string& name, std::uint64_t s
 }
 
 Plan HybridSetup::BlankPlan(const std::string& planner, std::uint64_t seed) const {
-  const PlanningProblem& p = model_->problem();
-  Plan plan;
-  plan.task = p.task;
-  plan.planner = planner;
-  plan.seed = seed;
-  plan.object_name = p.object.name;
-  plan.polygon = p.object.polygon.vertices();
-  plan.com = p.object.com;
-  plan.mass = p.object.mass;
-  plan.delta = p.gripper.delta;
-  plan.finger_radius = p.gripper.finger_radius;
-  plan.mu_ground = p.mu_ground;
-  plan.mu_finger = p.mu_finger;
-  plan.gravity = p.gravity;
-  return plan;
+  return PlanSkeleton(model_->problem(), planner, seed);
 }
 
 std::string HybridSetup::ToPlan(const oc::PathControl& path, bool simplify, Plan* plan, OmplPlanInfo* info) const {

@@ -1,5 +1,7 @@
 #include "tippick/planning/plan.h"
 
+#include "tippick/planning/problem.h"
+
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -9,6 +11,23 @@ namespace tippick {
 Vec2 ToWorld(const Vec3& pose, const Vec2& p_B) {
   const double c = std::cos(pose.z()), s = std::sin(pose.z());
   return Vec2(c * p_B.x() - s * p_B.y() + pose.x(), s * p_B.x() + c * p_B.y() + pose.y());
+}
+
+Plan PlanSkeleton(const PlanningProblem& problem, const std::string& planner, std::uint64_t seed) {
+  Plan plan;
+  plan.task = problem.task;
+  plan.planner = planner;
+  plan.seed = seed;
+  plan.object_name = problem.object.name;
+  plan.polygon = problem.object.polygon.vertices();
+  plan.com = problem.object.com;
+  plan.mass = problem.object.mass;
+  plan.delta = problem.gripper.delta;
+  plan.finger_radius = problem.gripper.finger_radius;
+  plan.mu_ground = problem.mu_ground;
+  plan.mu_finger = problem.mu_finger;
+  plan.gravity = problem.gravity;
+  return plan;
 }
 
 void ReverseIntoPlace(Plan& plan) {

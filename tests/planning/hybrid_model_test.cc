@@ -275,18 +275,7 @@ void CheckTraceDensity(const Trace& trace, const ModelOptions& o, double delta) 
 }
 
 Plan PlanOf(const PlanningProblem& p, const Trace& trace) {
-  Plan plan;
-  plan.task = p.task;
-  plan.planner = "test";
-  plan.object_name = p.object.name;
-  plan.polygon = p.object.polygon.vertices();
-  plan.com = p.object.com;
-  plan.mass = p.object.mass;
-  plan.delta = p.gripper.delta;
-  plan.finger_radius = p.gripper.finger_radius;
-  plan.mu_ground = p.mu_ground;
-  plan.mu_finger = p.mu_finger;
-  plan.gravity = p.gravity;
+  Plan plan = PlanSkeleton(p, "test", 0);
   plan.steps = trace.steps;
   plan.waypoints = trace.waypoints;
   return plan;

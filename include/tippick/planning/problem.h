@@ -1,11 +1,13 @@
 #pragma once
 /// What a planner is asked: the object, the gripper, friction and the task.
 
+#include <cstdint>
 #include <string>
 #include <utility>
 
 #include "tippick/geometry/object_model.h"
 #include "tippick/planning/collision.h"
+#include "tippick/planning/plan.h"
 #include "tippick/planning/scene.h"
 
 namespace tippick {
@@ -31,6 +33,10 @@ struct PlanningProblem {
   GripperGeometry gripper_body;  ///< the gripper beyond the fingers, for collisions
   std::string task = "pick";  ///< "pick" or "place"
 };
+
+/// A plan of `problem` with everything but its outcome: task, planner name, seed,
+/// object, gripper, friction and gravity; status "solved", no steps or waypoints.
+Plan PlanSkeleton(const PlanningProblem& problem, const std::string& planner, std::uint64_t seed);
 
 /// Settings of the analytic planner, with the defaults the CLI uses.
 struct AnalyticPlannerOptions {
