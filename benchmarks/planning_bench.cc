@@ -143,15 +143,21 @@ BundledCase FindSolvableDelta(const std::string& path) {
   return result;
 }
 
-void BM_AnalyticPlanBundled(benchmark::State& state, const std::string& path,
-                            const std::shared_ptr<std::optional<BundledCase>>& cache) {
+// The object's problem, found once per object and shared by its benchmarks; null
+// (and the benchmark skipped with the reason) when no finger distance solves it.
+const PlanningProblem* BundledProblem(benchmark::State& state, const std::string& path,
+                                      const std::shared_ptr<std::optional<BundledCase>>& cache) {
   if (!cache->has_value()) *cache = FindSolvableDelta(path);
   const BundledCase& bundled = **cache;
-  if (!bundled.problem) {
-    state.SkipWithError(bundled.failure.c_str());
-    return;
-  }
-  const PlanningProblem& problem = *bundled.problem;
+  if (!bundled.problem) state.SkipWithError(bundled.failure.c_str());
+  return bundled.problem ? &*bundled.problem : nullptr;
+}
+
+void BM_AnalyticPlanBundled(benchmark::State& state, const std::string& path,
+                            const std::shared_ptr<std::optional<BundledCase>>& cache) {
+  const PlanningProblem* found = BundledProblem(state, path, cache);
+  if (!found) return;
+  const PlanningProblem& problem = *found;
   for (auto _ : state) {
     const Plan plan = PlanAnalytic(problem);
     benchmark::DoNotOptimize(plan.waypoints.data());
@@ -163,12 +169,8 @@ void BM_AnalyticPlanBundled(benchmark::State& state, const std::string& path,
 // label gives the median time per plan over the seeds and how many solved.
 void BM_OmplPlanBundled(benchmark::State& state, const std::string& path, const std::string& planner,
                         const std::shared_ptr<std::optional<BundledCase>>& cache) {
-  if (!cache->has_value()) *cache = FindSolvableDelta(path);
-  const BundledCase& bundled = **cache;
-  if (!bundled.problem) {
-    state.SkipWithError(bundled.failure.c_str());
-    return;
-  }
+  const PlanningProblem* problem = BundledProblem(state, path, cache);
+  if (!problem) return;
   OmplPlannerOptions options;
   options.planner = planner;
   options.time_limit = 2.0;
@@ -178,7 +180,7 @@ void BM_OmplPlanBundled(benchmark::State& state, const std::string& path, const 
   for (auto _ : state) {
     options.seed = ++seed;
     const auto start = std::chrono::steady_clock::now();
-    const Plan plan = PlanOmpl(*bundled.problem, options);
+    const Plan plan = PlanOmpl(*problem, options);
     times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     solved += plan.status == "solved";
     benchmark::DoNotOptimize(plan.waypoints.data());
@@ -188,7 +190,7 @@ void BM_OmplPlanBundled(benchmark::State& state, const std::string& path, const 
   std::sort(times.begin(), times.end());
   std::ostringstream label;
   label << "median_ms=" << (times.empty() ? 0.0 : 1e3 * times[times.size() / 2]) << " solved=" << solved << "/"
-        << times.size() << " delta=" << 1e3 * bundled.problem->gripper.delta << "mm limit=2s";
+        << times.size() << " delta=" << 1e3 * problem->gripper.delta << "mm limit=2s";
   state.SetLabel(label.str());
 }
 

@@ -39,12 +39,7 @@
 namespace tippick {
 namespace {
 
-using quasistatic::Angle;
-using quasistatic::kAngularSpeed;
-using quasistatic::kLinearSpeed;
-using quasistatic::kMarginTol;
-using quasistatic::kOnGround;
-using quasistatic::Wrap;
+using namespace quasistatic;  // NOLINT: the shared tolerances and angle helpers
 
 double Cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 

@@ -21,12 +21,7 @@
 namespace tippick::hybrid {
 namespace {
 
-using quasistatic::Angle;
-using quasistatic::kAngularSpeed;
-using quasistatic::kLinearSpeed;
-using quasistatic::kMarginTol;
-using quasistatic::kOnGround;
-using quasistatic::Wrap;
+using namespace quasistatic;  // NOLINT: the shared tolerances and angle helpers
 constexpr double kSame = 1e-9;         // m: two boundary points this close are one
 
 State Broken(const State& s) {
