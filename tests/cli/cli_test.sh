@@ -65,6 +65,19 @@ expect 0 "" -- plan --list-planners
 grep -qx analytic "$tmp/out" || { echo "FAIL: --list-planners does not list analytic"; failures=$((failures + 1)); }
 expect 64 "delta" -- plan "$BC"
 expect 64 "planner" -- plan "$BC" --delta 0.06 --planner nonsense
+expect 0 "" -- plan --list-planners
+[ "$(grep -c '^ompl:' "$tmp/out")" -ge 4 ] || { echo "FAIL: --list-planners lists fewer than 4 OMPL planners"; failures=$((failures + 1)); }
+expect 64 "planner" -- plan "$BC" --delta 0.06 --planner ompl:RRTConnect
+expect 64 "time" -- plan "$BC" --delta 0.06 --planner ompl:RRT --time 0
+expect 0 "" -- plan "$BC" --delta 0.06 --planner ompl:RRT --seed 5 -o "$tmp/ompl.json"
+grep -q '"planner": "ompl:RRT"' "$tmp/ompl.json" || { echo "FAIL: the OMPL plan does not name its planner"; failures=$((failures + 1)); }
+expect 0 "" -- verify "$tmp/ompl.json"
+# bench: usage and suite errors
+printf 'name: bad\nplanners: [ompl:NOPE]\ncases: [{object: x.yaml, delta: 0.06}]\n' > "$tmp/bad_suite.yaml"
+expect 65 "unknown planner" -- bench "$tmp/bad_suite.yaml" -o "$tmp/bench"
+expect 66 "no such file" -- bench "$tmp/no_suite.yaml" -o "$tmp/bench"
+expect 64 "shard" -- bench data/benchmarks/smoke.yaml -o "$tmp/bench" --shard 0/2
+expect 64 "" -- bench data/benchmarks/smoke.yaml
 expect 65 "delta" -- plan "$BC" --delta -1
 expect 65 "mu-ground" -- plan "$BC" --delta 0.06 --mu-ground -0.5
 expect 66 "" -- plan no/such/object.yaml --delta 0.06
