@@ -691,26 +691,13 @@ bool Preferred(const Attempt& a, const Attempt& b) {
   return a.regrasps < b.regrasps;
 }
 
-void Validate(const PlanningProblem& p) {
-  if (!(std::isfinite(p.gripper.delta) && p.gripper.delta > 0)) {
-    ThrowInvalidData("delta must be a finite distance > 0 m, got " + Num(p.gripper.delta));
-  }
-  if (!(std::isfinite(p.gripper.finger_radius) && p.gripper.finger_radius >= 0)) {
-    ThrowInvalidData("finger radius must be >= 0 m");
-  }
-  if (!(std::isfinite(p.mu_ground) && p.mu_ground >= 0)) ThrowInvalidData("ground friction must be >= 0");
-  if (!(std::isfinite(p.mu_finger) && p.mu_finger >= 0)) ThrowInvalidData("finger friction must be >= 0");
-  if (!(std::isfinite(p.gravity) && p.gravity > 0)) ThrowInvalidData("gravity must be > 0");
-  if (!(std::isfinite(p.scene.start_x))) ThrowInvalidData("start x must be finite");
-  if (p.task != "pick" && p.task != "place") ThrowInvalidData("task must be pick or place");
-}
 
 }  // namespace
 
 Plan PlanAnalytic(const PlanningProblem& problem, const AnalyticPlannerOptions& options,
                   AnalyticPlanInfo* info) {
   const auto clock_start = std::chrono::steady_clock::now();
-  Validate(problem);
+  ValidateProblem(problem);
   const ObjectModel& object = problem.object;
   const Polygon& poly = object.polygon;
   const int n = poly.size();

@@ -579,16 +579,7 @@ struct Model::Impl {
 };
 
 Model::Model(const PlanningProblem& problem, const ModelOptions& options) {
-  const PlanningProblem& p = problem;
-  if (!(std::isfinite(p.gripper.delta) && p.gripper.delta > 0)) ThrowInvalidData("delta must be a finite distance > 0 m");
-  if (!(std::isfinite(p.gripper.finger_radius) && p.gripper.finger_radius >= 0)) {
-    ThrowInvalidData("finger radius must be >= 0 m");
-  }
-  if (!(std::isfinite(p.mu_ground) && p.mu_ground >= 0)) ThrowInvalidData("ground friction must be >= 0");
-  if (!(std::isfinite(p.mu_finger) && p.mu_finger >= 0)) ThrowInvalidData("finger friction must be >= 0");
-  if (!(std::isfinite(p.gravity) && p.gravity > 0)) ThrowInvalidData("gravity must be > 0");
-  if (!std::isfinite(p.scene.start_x)) ThrowInvalidData("start x must be finite");
-  if (p.task != "pick" && p.task != "place") ThrowInvalidData("task must be pick or place");
+  ValidateProblem(problem);
   impl_ = std::make_unique<Impl>(problem, options);
 }
 

@@ -1,9 +1,12 @@
 #include "tippick/planning/plan.h"
 
+#include "tippick/errors.h"
 #include "tippick/planning/problem.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <utility>
 
 namespace tippick {
@@ -11,6 +14,22 @@ namespace tippick {
 Vec2 ToWorld(const Vec3& pose, const Vec2& p_B) {
   const double c = std::cos(pose.z()), s = std::sin(pose.z());
   return Vec2(c * p_B.x() - s * p_B.y() + pose.x(), s * p_B.x() + c * p_B.y() + pose.y());
+}
+
+void ValidateProblem(const PlanningProblem& p) {
+  if (!(std::isfinite(p.gripper.delta) && p.gripper.delta > 0)) {
+    char value[32];
+    std::snprintf(value, sizeof value, "%.4g", p.gripper.delta);
+    ThrowInvalidData(std::string("delta must be a finite distance > 0 m, got ") + value);
+  }
+  if (!(std::isfinite(p.gripper.finger_radius) && p.gripper.finger_radius >= 0)) {
+    ThrowInvalidData("finger radius must be >= 0 m");
+  }
+  if (!(std::isfinite(p.mu_ground) && p.mu_ground >= 0)) ThrowInvalidData("ground friction must be >= 0");
+  if (!(std::isfinite(p.mu_finger) && p.mu_finger >= 0)) ThrowInvalidData("finger friction must be >= 0");
+  if (!(std::isfinite(p.gravity) && p.gravity > 0)) ThrowInvalidData("gravity must be > 0");
+  if (!std::isfinite(p.scene.start_x)) ThrowInvalidData("start x must be finite");
+  if (p.task != "pick" && p.task != "place") ThrowInvalidData("task must be pick or place");
 }
 
 Plan PlanSkeleton(const PlanningProblem& problem, const std::string& planner, std::uint64_t seed) {

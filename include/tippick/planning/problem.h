@@ -34,6 +34,10 @@ struct PlanningProblem {
   std::string task = "pick";  ///< "pick" or "place"
 };
 
+/// Throws InputError(kInvalidData) naming the first bad field: delta, finger radius,
+/// friction, gravity, start x or task (what every planner checks first).
+void ValidateProblem(const PlanningProblem& problem);
+
 /// A plan of `problem` with everything but its outcome: task, planner name, seed,
 /// object, gripper, friction and gravity; status "solved", no steps or waypoints.
 Plan PlanSkeleton(const PlanningProblem& problem, const std::string& planner, std::uint64_t seed);
