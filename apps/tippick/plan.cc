@@ -10,12 +10,14 @@
 
 #include "commands.h"
 #include "tippick/errors.h"
+#include "tippick/io/arm_file.h"
 #include "tippick/io/object_file.h"
 #include "tippick/io/plan_file.h"
 #include "tippick/io/scene_file.h"
 #include "tippick/io/svg_render.h"
 #include "tippick/planning/analytic_planner.h"
 #include "tippick/planning/ompl_planner.h"
+#include "tippick/trajectory/trajectory.h"
 
 namespace tippick::cli {
 namespace {
@@ -34,6 +36,7 @@ struct PlanOptions {
   std::string output;
   std::string svg;
   std::string scene;
+  std::string arm;
   bool place = false;
   bool json = false;
   bool list_planners = false;
@@ -86,12 +89,25 @@ int RunPlan(const PlanOptions& o) {
   problem.rest_edge = o.rest_edge.value_or(object.rest_edge.value_or(-1));
   problem.task = o.place ? "place" : "pick";
   if (!o.scene.empty()) problem.scene = ReadSceneFile(o.scene);
+  if (!o.arm.empty()) problem.arm = ReadArmFile(o.arm);
 
   AnalyticPlanInfo info;
   Plan plan;
   if (analytic) {
     plan = PlanAnalytic(problem, AnalyticPlannerOptions{}, &info);
     plan.seed = o.seed.value_or(0);
+    if (problem.arm && plan.status == "solved") {
+      // The paper's procedure assumes an arm that takes any finger pose; say why this
+      // arm cannot execute it (the OMPL planners plan within the arm's reach).
+      const PlanTrajectory timed = TimePlan(plan, EndEffectorLimits{}, problem.arm);
+      if (!timed.ok) {
+        plan.status = "infeasible";
+        plan.reason = "the analytic plan is not one the arm can execute: " + timed.reason +
+                      "; the OMPL planners plan within the arm's reach and joint limits (--planner ompl:RRT)";
+        plan.steps.clear();
+        plan.waypoints.clear();
+      }
+    }
   } else {
     OmplPlannerOptions options;
     options.planner = ompl_name;
@@ -145,6 +161,7 @@ void RegisterPlan(CLI::App& app, int& exit_code) {
   c->add_option("-o,--output", o->output, "plan file to write (JSON)");
   c->add_option("--svg", o->svg, "also write the plan's storyboard (SVG)");
   c->add_option("--scene", o->scene, "scene file: obstacles and the start x (YAML)");
+  c->add_option("--arm", o->arm, "arm file: plan within its reach and joint limits (YAML; OMPL planners)");
   c->add_flag("--place", o->place, "plan a place instead of a pick");
   c->add_flag("--json", o->json, "print the summary as JSON");
   c->add_flag("--list-planners", o->list_planners, "print the accepted planner names and exit");

@@ -7,6 +7,11 @@
 //   during a regrasp: ground + the finger that stays, with friction;
 //   lifted:  the finger under the object with friction, its normal within a fraction
 //            of its friction cone from the vertical, the other finger frictionless.
+// With an arm (the paper's direct-drive arm, kinematics/dd_arm.h) every grasped state
+// must also be one the arm can hold: finger 1 on the circle of radius link_a about
+// the motor axis, both joints in range; and the operations become the arm's own
+// motions: tips only about the axis, regrasps only about finger 1 (motor 2 alone),
+// the lift along finger 1's circle (motor 1 alone).
 
 #include "tippick/planning/hybrid_model.h"
 
@@ -62,7 +67,7 @@ struct Model::Impl {
 
   Impl(const PlanningProblem& p, const ModelOptions& o)
       : problem(p), options(o), poly(p.object.polygon), com_B(p.object.com), n(poly.size()),
-        world(p.scene), obstacles(world.obstacle_count() > 0) {
+        world(p.scene), obstacles(world.obstacle_count() > 0), arm(p.arm) {
     cumulative.push_back(0.0);
     for (int i = 0; i < n; ++i) cumulative.push_back(cumulative.back() + poly.EdgeLength(i));
     perimeter = cumulative.back();
@@ -79,6 +84,7 @@ struct Model::Impl {
   double alpha = 0.0;              // half-angle of the finger friction cone
   CollisionWorld world;
   bool obstacles;
+  std::optional<DdArm> arm;
 
   // --- geometry of states ---------------------------------------------------------
 
@@ -103,8 +109,10 @@ struct Model::Impl {
   }
 
   // Boundary points at distance delta from c_B, in boundary order after arc length u.
-  std::vector<BoundaryPoint> Circle(const Vec2& c_B, double u) const {
-    const double r = problem.gripper.delta;
+  std::vector<BoundaryPoint> Circle(const Vec2& c_B, double u) const { return Hits(c_B, problem.gripper.delta, u); }
+
+  // Boundary points at distance r from c_B, in boundary order after arc length u.
+  std::vector<BoundaryPoint> Hits(const Vec2& c_B, double r, double u) const {
     std::vector<BoundaryPoint> hits;
     for (int i = 0; i < n; ++i) {
       const Vec2 a = poly.vertex(i), d = poly.vertex(i + 1) - a;
@@ -141,8 +149,92 @@ struct Model::Impl {
   Vec3 Pose(const State& s) const {
     const int v = s.pivot % n;
     const Vec2 p = Rotate(s.theta, poly.vertex(v));
-    const double lift = s.pivot >= n ? options.lift_height : 0.0;
-    return Vec3(s.x - p.x(), -p.y() + lift, s.theta);
+    const Vec2 up = s.pivot >= n ? LiftOffset(s).value_or(Vec2(0.0, options.lift_height)) : Vec2(0.0, 0.0);
+    Vec3 pose(s.x - p.x(), -p.y() + up.y(), s.theta);
+    if (arm) pose.x() += up.x();  // the arm's lift moves sideways too
+    return pose;
+  }
+
+  // --- the arm ------------------------------------------------------------------------
+
+  // The arm's motor axis for state s: the given point, or (first_pole) the pivot,
+  // which never moves while the arm holds the object (tips turn about the axis only).
+  Vec2 Base(const State& s) const {
+    return arm->base == ArmBasePlacement::kWorldPoint ? arm->p_WB : Vec2(s.x, 0.0);
+  }
+
+  // A joint angle on the branch [min, min + 2 pi) of its range. A joint cannot pass
+  // min + 2 pi k (for a range of 2 pi or less that is outside it or its end; wider
+  // ranges are used only up to min + 2 pi), so along a motion this branch is
+  // continuous, and a jump in it means the motion would pass the joint's end.
+  static double Branch(double angle, const JointLimits& j) {
+    double c = std::fmod(angle - j.min, 2 * kPi);
+    if (c < 0) c += 2 * kPi;
+    return j.min + c;
+  }
+
+  // (theta1, theta2) holding finger 1 at f1_W and finger 2 at f2_W: theta1 = the angle
+  // of finger 1 about the axis, theta2 = phi - phi_offset.
+  Vec2 Joints(const Vec2& base, const Vec2& f1_W, const Vec2& f2_W) const {
+    return Vec2(Branch(Angle(f1_W - base), arm->theta1), Branch(Angle(f2_W - f1_W) - arm->phi_offset, arm->theta2));
+  }
+
+  // The arm holds finger 1 at f1_W and finger 2 at f2_W: finger 1 on the circle of
+  // radius link_a about the axis (within the reach tolerance), both joints in range.
+  // True without an arm.
+  bool ArmTakes(const Vec2& base, const Vec2& f1_W, const Vec2& f2_W) const {
+    if (!arm) return true;
+    if (std::abs((f1_W - base).norm() - arm->link_a) > arm->reach_tolerance) return false;
+    const Vec2 q = Joints(base, f1_W, f2_W);
+    return q.x() <= arm->theta1.max + 1e-12 && q.y() <= arm->theta2.max + 1e-12;
+  }
+
+  // The arm moves from one finger pose to the next, a small step apart, without
+  // passing a joint's end. True without an arm.
+  bool ArmMoves(const Vec2& base, const Vec2& f1_from, const Vec2& f2_from, const Vec2& f1_to,
+                const Vec2& f2_to) const {
+    if (!arm) return true;
+    const Vec2 jump = Joints(base, f1_to, f2_to) - Joints(base, f1_from, f2_from);
+    return std::abs(jump.x()) < kPi && std::abs(jump.y()) < kPi;
+  }
+
+  // The arm's lift: motor 1 alone turns finger 1 about the axis (phi fixed), from
+  // angle a0 to a1 on the circle of radius r, towards the circle's top, until the
+  // object is lift_height up. None when the circle does not rise that far or finger
+  // 1 is straight above the axis (the motion would start sideways).
+  struct LiftArc {
+    Vec2 centre = Vec2::Zero();
+    double r = 0.0, a0 = 0.0, a1 = 0.0;
+    Vec2 At(double f) const {
+      const double a = a0 + f * (a1 - a0);
+      return centre + r * Vec2(std::cos(a), std::sin(a));
+    }
+  };
+  std::optional<LiftArc> ArmLiftArc(const State& s) const {
+    State ground = s;
+    ground.pivot = s.pivot % n;
+    const Vec2 centre = Base(s);
+    const Vec2 d = ToWorld(Pose(ground), AtArc(s.u).p_B) - centre;
+    const double r = d.norm();
+    if (!(r > 0) || std::abs(d.x()) < 1e-9) return std::nullopt;
+    const double top = (d.y() + options.lift_height) / r;  // sin of the final angle
+    if (top > 1.0) return std::nullopt;
+    LiftArc arc{centre, r, Angle(d), 0.0};
+    if (d.x() > 0) {
+      arc.a1 = std::asin(top);  // counter-clockwise up to the top
+    } else {
+      if (arc.a0 < 0) arc.a0 += 2 * kPi;  // clockwise up to the top
+      arc.a1 = kPi - std::asin(top);
+    }
+    return arc;
+  }
+
+  // The lifted pose's translation from the pose on the ground.
+  std::optional<Vec2> LiftOffset(const State& s) const {
+    if (!arm) return Vec2(0.0, options.lift_height);
+    const std::optional<LiftArc> arc = ArmLiftArc(s);
+    if (!arc) return std::nullopt;
+    return arc->At(1.0) - arc->At(0.0);
   }
 
   std::vector<Vec2> VerticesW(const Vec3& pose) const {
@@ -219,6 +311,7 @@ struct Model::Impl {
     const Vec3 pose = Pose(s);
     const Vec2 f1_W = ToWorld(pose, f.f1.p_B), f2_W = ToWorld(pose, f.f2.p_B);
     if (!AboveGround(f1_W) || !AboveGround(f2_W)) return -INFINITY;
+    if (arm && ((s.pivot >= n && !LiftOffset(s)) || !ArmTakes(Base(s), f1_W, f2_W))) return -INFINITY;
     const std::vector<Vec2> vertices = VerticesW(pose);
     for (const Vec2& v : vertices) {
       if (v.y() < -kOnGround) return -INFINITY;
@@ -291,10 +384,55 @@ struct Model::Impl {
 
   // --- operations -------------------------------------------------------------------
 
+  // Where the arm can put finger 1 on a resting object: a boundary point link_a
+  // from the motor axis; with first_pole the axis is either end of the resting edge
+  // (the pole of the first tip), and the state's pivot names that end.
+  struct ArmSpot {
+    double u = 0.0;
+    int pivot = 0;
+    double x = 0.0;
+  };
+  std::vector<ArmSpot> ArmSpots(const State& s) const {
+    const Vec3 pose = Pose(s);
+    const std::vector<Vec2> vertices = VerticesW(pose);
+    std::vector<std::pair<Vec2, int>> bases;  // axis in W, pivot vertex
+    if (arm->base == ArmBasePlacement::kWorldPoint) {
+      bases.emplace_back(arm->p_WB, s.pivot);
+    } else {
+      int left = s.pivot, right = s.pivot;
+      for (int i = 0; i < n; ++i) {
+        const Vec2& v = vertices[static_cast<std::size_t>(i)];
+        if (v.y() > kOnGround) continue;
+        if (v.x() < vertices[static_cast<std::size_t>(left)].x()) left = i;
+        if (v.x() > vertices[static_cast<std::size_t>(right)].x()) right = i;
+      }
+      bases.emplace_back(vertices[static_cast<std::size_t>(left)], left);
+      if (right != left) bases.emplace_back(vertices[static_cast<std::size_t>(right)], right);
+    }
+    std::vector<ArmSpot> spots;
+    for (const auto& [base_W, pivot] : bases) {
+      const Vec2 base_B = Rotate(-pose.z(), base_W - pose.head<2>());
+      const double x = arm->base == ArmBasePlacement::kWorldPoint ? s.x : base_W.x();
+      for (const BoundaryPoint& b : Hits(base_B, arm->link_a, 0.0)) spots.push_back(ArmSpot{b.s, pivot, x});
+    }
+    return spots;
+  }
+
   State Approach(const State& s, const Control& c, Trace* trace) const {
     if (s.grasp != kNoGrasp || s.pivot >= n) return Broken(s);
     State out = s;
-    out.u = std::clamp((c.a + 1) / 2, 0.0, 1.0) * perimeter;
+    if (arm) {
+      const std::vector<ArmSpot> spots = ArmSpots(s);
+      if (spots.empty()) return Broken(s);
+      const int count = static_cast<int>(spots.size());
+      const ArmSpot& spot =
+          spots[static_cast<std::size_t>(std::clamp(static_cast<int>(std::floor((c.a + 1) / 2 * count)), 0, count - 1))];
+      out.u = spot.u;
+      out.pivot = spot.pivot;
+      out.x = spot.x;
+    } else {
+      out.u = std::clamp((c.a + 1) / 2, 0.0, 1.0) * perimeter;
+    }
     if (out.u >= perimeter) out.u = 0.0;
     const BoundaryPoint f1 = AtArc(out.u);
     const int modes = static_cast<int>(Circle(f1.p_B, f1.s).size());
@@ -352,9 +490,20 @@ struct Model::Impl {
     const double dir = c.a > 0 ? 1.0 : -1.0;
     const std::optional<Fingers> f = FingersOf(s);
     if (!f) return Broken(s);
-    // The pivot: the ground vertex on the side the object turns towards.
+    // The pivot: the ground vertex on the side the object turns towards; with the
+    // arm, the one at its motor axis.
     State cur = s;
-    {
+    if (arm) {
+      const std::vector<Vec2> vertices = VerticesW(Pose(s));
+      int pivot = -1;
+      for (int i = 0; i < n; ++i) {
+        const Vec2& v = vertices[static_cast<std::size_t>(i)];
+        if (v.y() <= kOnGround && (v - Base(s)).norm() <= arm->reach_tolerance) pivot = i;
+      }
+      if (pivot < 0) return Broken(s);
+      cur.pivot = pivot;
+      cur.x = vertices[static_cast<std::size_t>(pivot)].x();
+    } else {
       const std::vector<Vec2> vertices = VerticesW(Pose(s));
       int pivot = s.pivot;
       for (int i = 0; i < n; ++i) {
@@ -386,11 +535,15 @@ struct Model::Impl {
       next.theta = cur.theta + dir * phi;  // unwrapped: waypoints turn continuously
       const Vec3 next_pose = Pose(next);
       const std::vector<Vec2> next_vertices = VerticesW(next_pose);
-      if (switching) {
+      if (switching && !arm) {  // the arm turns about its axis only: it stops where another vertex lands
         next.pivot = landing;
         next.x = next_vertices[static_cast<std::size_t>(landing)].x();
       }
-      const double margin = GraspedMargin(next, *f);
+      double margin = GraspedMargin(next, *f);
+      if (arm && !ArmMoves(Base(cur), ToWorld(pose, f->f1.p_B), ToWorld(pose, f->f2.p_B),
+                           ToWorld(next_pose, f->f1.p_B), ToWorld(next_pose, f->f2.p_B))) {
+        margin = -INFINITY;  // a joint would pass its end
+      }
       if (margin < -kMarginTol) {
         // A guard: the tip ends at the last state that holds (where a regrasp is due,
         // or an obstacle is near); with no increment at all it is impossible.
@@ -466,6 +619,7 @@ struct Model::Impl {
 
   State Regrasp(const State& s, const Control& c, bool about_finger1, Trace* trace) const {
     if (s.grasp >= kMaxModes || s.pivot >= n) return Broken(s);
+    if (arm && !about_finger1) return Broken(s);  // finger 1 would leave the arm's circle
     const std::optional<Fingers> f = FingersOf(s);
     if (!f) return Broken(s);
     const BoundaryPoint& stay = about_finger1 ? f->f1 : f->f2;
@@ -531,6 +685,11 @@ struct Model::Impl {
       if (about_finger1 ? Collides(pose, stay_W, p_W, false) : Collides(pose, p_W, stay_W, false)) {
         return Broken(s);
       }
+      if (arm && !ArmTakes(Base(s), stay_W, p_W)) return Broken(s);  // theta2 through its range
+    }
+    for (int k = 1; arm && k <= record_n; ++k) {
+      const Vec2 from_W = ToWorld(pose, swung(k - 1, record_n)), to_W = ToWorld(pose, swung(k, record_n));
+      if (!ArmMoves(Base(s), stay_W, from_W, stay_W, to_W)) return Broken(s);
     }
     if (trace) {
       PlanStep step;
@@ -562,16 +721,30 @@ struct Model::Impl {
     const double margin = GraspedMargin(out, *f);  // the lift criterion at the top
     if (margin < -kMarginTol) return Broken(s);
     const Vec3 base = Pose(s);
-    const int steps = std::max(1, static_cast<int>(std::ceil(options.lift_height / options.max_travel)));
+    // Straight up; with the arm, finger 1 along its circle about the axis.
+    const std::optional<LiftArc> arc = arm ? ArmLiftArc(s) : std::nullopt;
+    if (arm && !arc) return Broken(s);
+    const double travel = arc ? arc->r * std::abs(arc->a1 - arc->a0) : options.lift_height;
+    const int steps = std::max(1, static_cast<int>(std::ceil(travel / options.max_travel)));
+    auto lifted = [&](int k) {
+      if (!arc) return Vec3(base + Vec3(0, options.lift_height * k / steps, 0));
+      const Vec2 d = arc->At(static_cast<double>(k) / steps) - arc->At(0.0);
+      return Vec3(base + Vec3(d.x(), d.y(), 0));
+    };
     if (trace) {
       PlanStep step;
       step.kind = "lift";
       AddStep(trace, step);
     }
     for (int k = 1; k <= steps; ++k) {
-      const Vec3 pose = base + Vec3(0, options.lift_height * k / steps, 0);
+      const Vec3 pose = lifted(k);
       const Vec2 f1_W = ToWorld(pose, f->f1.p_B), f2_W = ToWorld(pose, f->f2.p_B);
       if (Collides(pose, f1_W, f2_W)) return Broken(s);
+      if (arm && !ArmTakes(Base(s), f1_W, f2_W)) return Broken(s);  // theta1 through its range
+      const Vec3 before = lifted(k - 1);
+      if (arm && !ArmMoves(Base(s), ToWorld(before, f->f1.p_B), ToWorld(before, f->f2.p_B), f1_W, f2_W)) {
+        return Broken(s);
+      }
       Record(trace, k == steps ? Pose(out) : pose, *f, f1_W, f2_W, Phase::kLifted, margin);
     }
     return out;
@@ -580,6 +753,9 @@ struct Model::Impl {
 
 Model::Model(const PlanningProblem& problem, const ModelOptions& options) {
   ValidateProblem(problem);
+  if (problem.arm && !problem.arm->p_JF1_E.isZero()) {
+    ThrowInvalidData("planning with an arm needs finger1_offset [0, 0] (finger 1 at the pin J)");
+  }
   impl_ = std::make_unique<Impl>(problem, options);
 }
 
@@ -652,6 +828,24 @@ std::vector<State> Model::StartStates() const {
 std::vector<State> Model::GraspedStartStates(const std::vector<State>& starts) const {
   const Impl& m = *impl_;
   std::vector<State> out;
+  if (m.arm) {
+    // The arm cannot take the antipodal grasps (finger 1 is bound to its circle):
+    // every grasp it can make on the start instead.
+    for (const State& start : starts) {
+      for (const Impl::ArmSpot& spot : m.ArmSpots(start)) {
+        State s = start;
+        s.u = spot.u < m.perimeter ? spot.u : 0.0;
+        s.pivot = spot.pivot;
+        s.x = spot.x;
+        const Impl::BoundaryPoint f1 = m.AtArc(s.u);
+        const int modes = std::min(kMaxModes, static_cast<int>(m.Circle(f1.p_B, f1.s).size()));
+        for (s.grasp = 0; s.grasp < modes; ++s.grasp) {
+          if (m.Approached(s, nullptr)) out.push_back(s);
+        }
+      }
+    }
+    return out;
+  }
   const std::vector<AntipodalPair> pairs = FindAntipodalPairs(m.poly, m.problem.gripper.delta, m.problem.mu_finger);
   for (const State& start : starts) {
     for (const AntipodalPair& pair : pairs) {

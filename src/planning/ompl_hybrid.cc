@@ -348,7 +348,9 @@ HybridSetup::HybridSetup(const PlanningProblem& problem, const hybrid::ModelOpti
   // Plan length in operations (SST asks for an objective; the others ignore it).
   setup_->getProblemDefinition()->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
   std::vector<State> all_starts = starts;
-  for (const State& s : model.GraspedStartStates(starts)) all_starts.push_back(s);
+  const std::vector<State> grasped = model.GraspedStartStates(starts);
+  grasped_starts_ = static_cast<int>(grasped.size());
+  all_starts.insert(all_starts.end(), grasped.begin(), grasped.end());
   for (const State& s : all_starts) {
     ob::ScopedState<> start(space);
     WriteState(s, start.get());
@@ -497,6 +499,15 @@ Plan PlanOmpl(const PlanningProblem& problem, const OmplPlannerOptions& options,
     plan.reason = "no stable resting edge of the object is clear of the obstacles";
     return finish(plan);
   }
+  if (problem.arm && setup.grasped_start_count() == 0) {
+    // With the arm the approach can only make the grasps GraspedStartStates lists.
+    plan.status = "infeasible";
+    plan.reason = "the arm can make no valid grasp on the resting object: it holds finger 1 " +
+                  omplx::Num(problem.arm->link_a * 1000) + " mm from its motor axis, and no boundary point there " +
+                  "takes a grasp at delta " + omplx::Num(problem.gripper.delta * 1000) +
+                  " mm that is in equilibrium, clear and within the joint limits";
+    return finish(plan);
+  }
   oc::SimpleSetup& ss = setup.simple_setup();
   ss.setPlanner(setup.MakePlanner(options.planner, options.seed));
   ss.setup();
@@ -507,6 +518,10 @@ Plan PlanOmpl(const PlanningProblem& problem, const OmplPlannerOptions& options,
   if (!ss.haveExactSolutionPath()) {
     plan.status = "timeout";
     plan.reason = "ompl:" + options.planner + " found no pick in " + omplx::Num(options.time_limit) + " s";
+    if (problem.arm) {
+      plan.reason += " within the arm's reach (" + std::to_string(setup.grasped_start_count()) +
+                     " grasps the arm can make on the resting object)";
+    }
     return finish(plan);
   }
   const std::string failure = setup.ToPlan(ss.getSolutionPath(), options.simplify, &plan, info);

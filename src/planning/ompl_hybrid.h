@@ -30,6 +30,9 @@ class HybridSetup {
   const hybrid::Model& model() const { return *model_; }
   /// Number of start states (stable resting edges clear of obstacles).
   int start_count() const;
+  /// Grasped start states offered to the search (antipodal grasps, or every grasp the
+  /// arm can make on a start).
+  int grasped_start_count() const { return grasped_starts_; }
 
   /// A seeded planner: RRT, KPIECE1, EST, PDST or SST, stopping at its first exact
   /// solution. Throws InputError(kInvalidData) for another name.
@@ -51,6 +54,7 @@ class HybridSetup {
   std::unique_ptr<ompl::control::SimpleSetup> setup_;
   std::uint64_t seed_;
   int starts_ = 0;
+  int grasped_starts_ = 0;
 };
 
 }  // namespace tippick::omplx

@@ -30,6 +30,18 @@ void ValidateProblem(const PlanningProblem& p) {
   if (!(std::isfinite(p.gravity) && p.gravity > 0)) ThrowInvalidData("gravity must be > 0");
   if (!std::isfinite(p.scene.start_x)) ThrowInvalidData("start x must be finite");
   if (p.task != "pick" && p.task != "place") ThrowInvalidData("task must be pick or place");
+  if (p.arm) {
+    const DdArm& arm = *p.arm;
+    if (!(std::isfinite(arm.link_a) && arm.link_a > 0)) ThrowInvalidData("the arm's link_a must be > 0 m");
+    if (!(std::isfinite(arm.reach_tolerance) && arm.reach_tolerance >= 0)) {
+      ThrowInvalidData("the arm's reach tolerance must be >= 0 m");
+    }
+    for (const JointLimits* j : {&arm.theta1, &arm.theta2}) {
+      if (!(std::isfinite(j->min) && std::isfinite(j->max) && j->min < j->max)) {
+        ThrowInvalidData("the arm's joint ranges must be finite with min < max");
+      }
+    }
+  }
 }
 
 Plan PlanSkeleton(const PlanningProblem& problem, const std::string& planner, std::uint64_t seed) {

@@ -106,6 +106,18 @@ head -1 "$tmp/traj.csv" | grep -q '^time_s,' || { echo "FAIL: trajectory CSV hea
 expect 1 "reach" -- trajectory "$tmp/plan.json" --arm data/arms/dd_arm.yaml -o "$tmp/arm.csv"
 expect 1 "" -- trajectory "$tmp/none.json" -o "$tmp/none.csv"
 
+# plan --arm: the OMPL planners plan within the arm's reach (trajectory --arm takes
+# the plan); the analytic planner says why the arm cannot execute its plan.
+CYL=data/objects/cylinder.yaml
+expect 0 "" -- plan "$CYL" --delta 0.0505 --planner ompl:RRT --arm data/arms/dd_arm.yaml -o "$tmp/arm_plan.json"
+expect 0 "" -- verify "$tmp/arm_plan.json"
+expect 0 "" -- trajectory "$tmp/arm_plan.json" --arm data/arms/dd_arm.yaml -o "$tmp/arm_plan.csv"
+expect 1 "" -- plan "$CYL" --delta 0.0505 --arm data/arms/dd_arm.yaml
+grep -q "not one the arm can execute" "$tmp/out" || { echo "FAIL: analytic plan --arm does not say why"; failures=$((failures + 1)); }
+expect 66 "no/such/arm.yaml" -- plan "$CYL" --delta 0.0505 --planner ompl:RRT --arm no/such/arm.yaml
+printf 'name: bad\nlink_a: -1\n' > "$tmp/bad_arm.yaml"
+expect 65 "link_a" -- plan "$CYL" --delta 0.0505 --planner ompl:RRT --arm "$tmp/bad_arm.yaml"
+
 # Bad inputs: tests/cli/bad_inputs.txt lists FILE CODE KEYWORD per line.
 while read -r file code keyword; do
   # keywords may contain spaces: everything after the exit code

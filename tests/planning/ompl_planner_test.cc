@@ -10,6 +10,7 @@
 #include "tippick/io/plan_file.h"
 #include "tippick/planning/collision.h"
 #include "tippick/planning/verify.h"
+#include "tippick/trajectory/trajectory.h"
 
 namespace tippick {
 namespace {
@@ -112,6 +113,120 @@ TEST_CASE("OMPL: bad requests are errors, hopeless ones are answers", "[ompl]") 
   const Plan plan = PlanOmpl(MakeProblem(Container(), 0.5), quick);
   CHECK(plan.status == "timeout");
   CHECK(plan.waypoints.empty());
+}
+
+}  // namespace
+}  // namespace tippick
+
+// --- planning for the direct-drive arm ----------------------------------------------
+
+namespace tippick {
+namespace {
+
+// 50 x 100 mm block (the bundled cylinder's section) and an arm like data/arms/dd_arm.yaml.
+ObjectModel Block() { return MakeObject("block", {{-0.025, 0}, {0.025, 0}, {0.025, 0.1}, {-0.025, 0.1}}, 0.14); }
+
+DdArm Arm(double theta1_min = 0.0, double theta1_max = M_PI) {
+  DdArm arm;
+  arm.link_a = 0.05;
+  arm.base = ArmBasePlacement::kFirstTipPole;
+  arm.theta1.min = theta1_min;
+  arm.theta1.max = theta1_max;
+  return arm;
+}
+
+// The arm's own kinematics (kinematics/dd_arm.h) and the trajectory module's joint
+// fit, not the planner's model, judge the plan: every waypoint within reach, the
+// joint path inside the limits, tips about the axis only, regrasps about finger 1.
+void CheckArmPlan(const Plan& plan, const DdArm& arm) {
+  REQUIRE(plan.status == "solved");
+  const PlanTrajectory timed = TimePlan(plan, EndEffectorLimits{}, arm);
+  INFO(timed.reason);
+  REQUIRE(timed.ok);
+  const Vec2 base = timed.arm.p_WB;
+  for (const PlanStep& step : plan.steps) {
+    if (step.kind == "tip") CHECK((step.pole - base).norm() < 1e-9);
+    if (step.kind == "regrasp") CHECK(step.about == "finger1");
+  }
+  for (const EndEffectorPose& pose : EndEffectorPath(plan)) {
+    const DdArmIkResult ik = DdArmInverse(timed.arm, pose, Vec2(1.5, 0.0));
+    CHECK(std::abs(ik.reach_error) <= arm.reach_tolerance);
+  }
+}
+
+TEST_CASE("OMPL with an arm: plans the arm can execute, the lift along finger 1's circle", "[ompl][arm]") {
+  PlanningProblem problem = MakeProblem(Block(), 0.0505);
+  problem.arm = Arm();
+  for (const char* name : {"RRT", "PDST"}) {
+    const Plan plan = PlanOmpl(problem, Options(name, 1));
+    INFO(name << ": " << plan.reason);
+    CheckSolvedPlan(plan, problem);
+    CheckArmPlan(plan, *problem.arm);
+    // The lift is not straight up: finger 1 keeps link_a from the axis, so the
+    // object moves sideways as it rises.
+    const PlanTrajectory timed = TimePlan(plan, EndEffectorLimits{}, problem.arm);
+    const Waypoint& top = plan.waypoints.back();
+    std::size_t k = plan.waypoints.size() - 1;
+    while (k > 0 && plan.steps[static_cast<std::size_t>(plan.waypoints[k - 1].step)].kind == "lift") --k;
+    const Waypoint& bottom = plan.waypoints[k - 1];
+    CHECK(top.object_pose.y() - bottom.object_pose.y() > 0.009);
+    CHECK(std::abs(top.object_pose.x() - bottom.object_pose.x()) > 1e-4);
+    CHECK(std::abs((top.fingers[0] - timed.arm.p_WB).norm() - 0.05) < 1e-9);
+  }
+}
+
+TEST_CASE("OMPL with an arm: joint limits choose the pole", "[ompl][arm]") {
+  // Finger 1 can only sit on a side 50 mm above a bottom corner (theta1 = pi/2). A
+  // counter-clockwise tip about the left corner raises theta1, a clockwise one about
+  // the right corner lowers it: a range above pi/2 forbids the right pole, one below
+  // it the left pole.
+  PlanningProblem problem = MakeProblem(Block(), 0.0505);
+  struct Case {
+    double lo, hi;
+    const char* direction;
+    double pole_x;
+  };
+  for (const Case& c : {Case{1.5, M_PI, "ccw", -0.025}, Case{0.0, 1.64, "cw", 0.025}}) {
+    problem.arm = Arm(c.lo, c.hi);
+    const Plan plan = PlanOmpl(problem, Options("RRT", 1));
+    INFO(c.direction << ": " << plan.reason);
+    CheckArmPlan(plan, *problem.arm);
+    for (const PlanStep& step : plan.steps) {
+      if (step.kind != "tip") continue;
+      CHECK(step.direction == c.direction);
+      CHECK(step.pole.x() == Approx(c.pole_x).margin(1e-9));
+    }
+  }
+  // A range that holds neither start leaves no grasp at all: said at once.
+  problem.arm = Arm(0.0, 1.4);
+  const Plan none = PlanOmpl(problem, Options("RRT", 1));
+  CHECK(none.status == "infeasible");
+  CHECK_THAT(none.reason, Catch::Contains("the arm can make no valid grasp"));
+}
+
+TEST_CASE("OMPL with an arm: the model's grasps are the arm's", "[ompl][arm]") {
+  PlanningProblem problem = MakeProblem(Container(), 0.06);
+  problem.arm = Arm();
+  problem.arm->link_a = 0.07;
+  const hybrid::Model model(problem);
+  const std::vector<hybrid::State> starts = model.StartStates();
+  const std::vector<hybrid::State> grasped = model.GraspedStartStates(starts);
+  REQUIRE_FALSE(grasped.empty());
+  for (const hybrid::State& s : grasped) {
+    hybrid::Trace trace;
+    REQUIRE(model.RecordApproach(s, &trace));
+    const Waypoint& w = trace.waypoints.front();
+    // Finger 1 is link_a from one end of the resting edge: a ground vertex.
+    double nearest = INFINITY;
+    for (const Vec2& v : problem.object.polygon.vertices()) {
+      const Vec2 v_W = ToWorld(w.object_pose, v);
+      if (std::abs(v_W.y()) < 1e-9) nearest = std::min(nearest, std::abs((w.fingers[0] - v_W).norm() - 0.07));
+    }
+    CHECK(nearest < 1e-9);
+  }
+  // A finger offset from the pin is not planned for.
+  problem.arm->p_JF1_E = Vec2(0.0, 0.01);
+  CHECK_THROWS_AS(hybrid::Model(problem), InputError);
 }
 
 }  // namespace

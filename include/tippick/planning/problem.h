@@ -2,10 +2,12 @@
 /// What a planner is asked: the object, the gripper, friction and the task.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 
 #include "tippick/geometry/object_model.h"
+#include "tippick/kinematics/dd_arm.h"
 #include "tippick/planning/collision.h"
 #include "tippick/planning/plan.h"
 #include "tippick/planning/scene.h"
@@ -32,6 +34,9 @@ struct PlanningProblem {
   Scene scene;             ///< obstacles and the CoM's start x; default: bare ground, x = 0
   GripperGeometry gripper_body;  ///< the gripper beyond the fingers, for collisions
   std::string task = "pick";  ///< "pick" or "place"
+  /// The arm that executes the plan (OMPL planners: reach and joint limits in every
+  /// state; docs/planner.md, "Arm"). None: an ideal arm that takes any finger pose.
+  std::optional<DdArm> arm;
 };
 
 /// Throws InputError(kInvalidData) naming the first bad field: delta, finger radius,
