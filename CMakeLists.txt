@@ -25,6 +25,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fcl REQUIRED)
 find_package(ompl 1.5 REQUIRED)
+# MuJoCo 2.2.2 (libmujoco-dev; its imported target mujoco::mujoco needs libqhull-dev's headers).
+find_package(mujoco 2.2 REQUIRED)
 # libompl itself only: it brings its Boost libraries along (OMPL_LIBRARIES also
 # names Boost's development links, which Debian's libompl-dev does not install).
 find_library(TIPPICK_OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIR} NO_DEFAULT_PATH REQUIRED)
@@ -60,6 +62,9 @@ add_library(tippick SHARED
   src/io/scene_file.cc
   src/io/bench_suite_file.cc
   src/io/svg_render.cc
+  src/simulation/mjcf_builder.cc
+  src/simulation/physics_scene.cc
+  src/simulation/physics.cc
 )
 add_library(tippick::tippick ALIAS tippick)
 target_include_directories(tippick
@@ -69,7 +74,7 @@ target_include_directories(tippick
 target_include_directories(tippick SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(tippick
   PUBLIC Eigen3::Eigen
-  PRIVATE CGAL::CGAL yaml-cpp nlohmann_json::nlohmann_json ${POLYCLIPPING_LIBRARY} fcl ${TIPPICK_OMPL_LIBRARY})
+  PRIVATE CGAL::CGAL yaml-cpp nlohmann_json::nlohmann_json ${POLYCLIPPING_LIBRARY} fcl ${TIPPICK_OMPL_LIBRARY} mujoco::mujoco)
 target_compile_definitions(tippick PRIVATE
   TIPPICK_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   TIPPICK_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/tippick")
@@ -156,6 +161,8 @@ if(TIPPICK_BUILD_TESTS)
     tests/planning/ompl_planner_test.cc
     tests/io/scene_file_test.cc
     tests/io/svg_render_test.cc
+    tests/simulation/calibration_test.cc
+    tests/simulation/replay_test.cc
   )
   target_link_libraries(tippick_tests PRIVATE tippick Catch2::Catch2 CGAL::CGAL)
   target_include_directories(tippick_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)

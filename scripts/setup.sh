@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 PACKAGES="cmake g++ make pkg-config libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev
 libompl-dev libfcl-dev catch2 libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
 libpolyclipping-dev clang-14 libfuzzer-14-dev librsvg2-bin ccache libbenchmark-dev python3
-ompl-demos"
+ompl-demos libmujoco-dev libqhull-dev"
 
 missing=""
 for p in $PACKAGES; do

@@ -1,0 +1,84 @@
+#pragma once
+/// Physics replay of a plan in MuJoCo: does the pick (or place) really work when the
+/// contacts are rigid-body contacts with Coulomb friction instead of the planner's
+/// quasistatic model? The caller samples any noise; SimulatePlan applies it.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "tippick/planning/plan.h"
+#include "tippick/simulation/physics_scene.h"
+#include "tippick/types.h"
+
+namespace tippick {
+
+/// Why a replay failed.
+enum class FailureReason {
+  kNone,            ///< it succeeded
+  kSlidAtPivot,     ///< a ground contact the plan keeps still slid along the ground
+  kDroppedInRegrasp,  ///< the object left its planned pose while a finger was regrasping
+  kSlippedOutOfGrasp,  ///< the object moved in the fingers' frame while held, or fell out
+  kKnockedOver,     ///< the object left its planned pose while tipping or placing
+  kFingersMissed,   ///< the object left its planned pose and no finger had touched it
+};
+
+/// Stable lower-case name of a reason ("slid_at_pivot", ...; "none" for kNone).
+const char* FailureReasonName(FailureReason reason);
+
+/// Physical deviations from the plan's model, applied by SimulatePlan. Defaults: none.
+struct PhysicalPerturbation {
+  Vec2 com_offset = Vec2::Zero();     ///< added to the plan's CoM, body frame, m
+  double mass_scale = 1.0;            ///< object mass = plan mass x this
+  double mu_ground_scale = 1.0;       ///< ground friction = plan's x this
+  double mu_finger_scale = 1.0;       ///< finger friction = plan's x this
+  Vec2 finger_offset = Vec2::Zero();  ///< both fingers placed this far off, world frame, m, for the whole run
+};
+
+/// Outcome of one replay. Times are simulation times from the start of the replay
+/// (the settle phase first, then the plan stretched by time_scale, then the hold).
+struct SimulationResult {
+  bool success = false;
+  FailureReason reason = FailureReason::kNone;
+  std::string message;             ///< what happened, one line (empty on success)
+  double failure_time = -1.0;      ///< s, when the failure was detected; -1 on success
+  int failure_step = -1;           ///< plan step index at the failure; -1 on success
+  double sim_time = 0.0;           ///< s simulated in total
+  long long sim_steps = 0;         ///< MuJoCo steps taken
+  double max_pivot_slip = 0.0;     ///< m, largest slide of a planned ground contact
+  double max_grasp_slip = 0.0;     ///< m, largest drift in the fingers' frame while held
+  double max_tracking_error = 0.0; ///< m, largest distance of a hull vertex from its planned place
+  double final_height = 0.0;       ///< m, lowest object vertex above the ground at the end
+  Vec3 final_pose = Vec3::Zero();  ///< object pose at the end
+  std::uint64_t state_hash = 0;    ///< hash of the final simulation state (determinism)
+};
+
+/// One sample of a replay, taken every 2 ms of simulation time (or every step when
+/// the timestep is longer).
+struct SimulationSample {
+  double t = 0.0;                   ///< simulation time, s
+  int step = 0;                     ///< plan step being executed
+  Vec3 pose = Vec3::Zero();         ///< object pose
+  Vec3 planned_pose = Vec3::Zero(); ///< where the plan has it at this time
+  std::array<Vec2, 2> fingers{Vec2::Zero(), Vec2::Zero()};  ///< finger centres
+  ContactReport contacts;           ///< forces on the object
+};
+
+/// Replays a solved plan: the object starts at the first waypoint's pose, the fingers
+/// follow the waypoints' finger positions (each finger centre displaced by the finger
+/// radius along its contact's outward normal, so that the finger's surface touches the
+/// plan's contact point; blended between contacts), linearly interpolated in time at
+/// the waypoints' `t` x settings.time_scale, after settings.settle_time and before
+/// settings.hold_time of standing still (a place first backs the fingers 10 mm off
+/// along their last contacts' normals). Stops at the first failure; `trace`, when
+/// given, receives the samples. Throws
+/// InputError(kInvalidData) for a plan that is not solved or has no waypoints.
+SimulationResult SimulatePlan(const Plan& plan, const SimulationSettings& settings = {},
+                              const PhysicalPerturbation& perturbation = {},
+                              std::vector<SimulationSample>* trace = nullptr);
+
+/// The scene SimulatePlan builds for a plan at waypoint 0 (for inspection and tests).
+SceneSpec SceneOfPlan(const Plan& plan, const PhysicalPerturbation& perturbation = {},
+                      double finger_clearance = 0.0);
+
+}  // namespace tippick

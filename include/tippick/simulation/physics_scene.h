@@ -1,0 +1,126 @@
+#pragma once
+/// A MuJoCo world built at run time: one extruded planar object, the ground and up to
+/// two driven fingers. The physics replay runs on it; tests calibrate it directly.
+///
+/// Frames: the plan's plane (x right, y up) is MuJoCo's x-z plane; the object's
+/// out-of-plane axis is MuJoCo's y. A pose (x, y, theta) means the same as in a plan.
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tippick/types.h"
+
+namespace tippick {
+
+/// How the fingers follow their targets.
+enum class FingerDrive {
+  kKinematic,      ///< finger bodies (heavy) whose position and velocity are set to the target every step
+  kMocapWeld,      ///< a dynamic finger body tied to a kinematic mocap target by a connect constraint
+  kPositionServo,  ///< slide joints with stiff position actuators (kp, kv)
+};
+
+/// Solver, contact and model settings. The defaults are the calibrated ones
+/// (docs/simulation.md gives the measurements behind each).
+struct SimulationSettings {
+  double timestep = 0.0005;            ///< s
+  double impratio = 10.0;              ///< friction-to-normal impedance ratio (elliptic cones)
+  int iterations = 100;                ///< main solver iterations (Newton)
+  double tolerance = 1e-10;            ///< main solver tolerance
+  int noslip_iterations = 20;          ///< post-solve iterations that remove slip
+  double noslip_tolerance = 1e-8;      ///< noslip solver tolerance
+  double contact_timeconst = 0.002;    ///< solref[0] of every contact, s (>= 2 timesteps)
+  double contact_dampratio = 1.0;      ///< solref[1]
+  std::array<double, 5> contact_solimp{0.995, 0.9995, 0.0005, 0.5, 2.0};  ///< solimp of every contact
+  FingerDrive finger_drive = FingerDrive::kKinematic;  ///< how fingers follow their targets
+  double drive_timeconst = 0.001;      ///< solref[0] of the mocap connect constraint, s
+  std::array<double, 5> drive_solimp{0.999, 0.9999, 0.001, 0.5, 2.0};  ///< its solimp
+  double servo_kp = 2.0e4;             ///< position servo stiffness, N/m
+  double servo_kv = 200.0;             ///< position servo damping, N s/m
+  double finger_mass = 0.05;           ///< kg, each finger body of the mocap and servo drives (weight compensated)
+  double kinematic_finger_mass = 10.0; ///< kg, each finger body of the kinematic drive
+  double thickness = 0.04;             ///< out-of-plane extrusion of the object, m
+  double finger_clearance = 0.0;       ///< replay: finger surfaces this far off the planned contact points, m
+  double time_scale = 1.0;             ///< replay: plan time is stretched by this (>= 1 slower)
+  double settle_time = 0.3;            ///< replay: fingers still at the first waypoint, s
+  double hold_time = 1.0;              ///< replay: fingers still at the last waypoint, s
+  double pivot_slip_limit = 0.003;     ///< replay: pivot travel along the ground that fails, m
+  double grasp_slip_limit = 0.003;     ///< replay: object drift in the finger frame that fails, m
+  double track_limit = 0.010;          ///< replay: object off its planned pose by this fails, m
+  double min_final_height = 0.005;     ///< replay: lowest vertex above ground after a pick, m
+};
+
+/// The object of a scene: polygon (body frame, CCW or CW), CoM, mass, initial pose.
+struct SceneObject {
+  std::vector<Vec2> polygon;
+  Vec2 com = Vec2::Zero();
+  double mass = 0.0;
+  Vec3 pose = Vec3::Zero();
+};
+
+/// What a PhysicsScene holds.
+struct SceneSpec {
+  SceneObject object;
+  bool ground = true;            ///< the plane y = 0
+  double mu_ground = 0.6;        ///< object-ground friction
+  double mu_finger = 0.5;        ///< object-finger friction
+  double finger_radius = 0.004;  ///< m
+  std::vector<Vec2> fingers;     ///< 0 to 2 finger centres at the start, world frame
+  Vec2 gravity = Vec2(0, -kStandardGravity);  ///< world frame; tilt it to model a slope
+};
+
+/// Contact forces on the object at the current state, world frame.
+struct ContactReport {
+  Vec2 ground_force = Vec2::Zero();                     ///< sum over ground contacts, N
+  std::array<Vec2, 2> finger_force{Vec2::Zero(), Vec2::Zero()};  ///< per finger, N
+  int ground_contacts = 0;                               ///< active contact points
+  std::array<int, 2> finger_contacts{0, 0};
+  double ground_depth = 0.0;                             ///< deepest ground penetration, m
+  std::array<double, 2> finger_depth{0.0, 0.0};          ///< deepest finger penetration, m
+};
+
+/// A MuJoCo model and its state, built from a SceneSpec. Move-only; not thread-safe,
+/// but separate scenes may run on separate threads.
+class PhysicsScene {
+ public:
+  /// Builds the model (MJCF generated in memory). Throws InputError for an invalid
+  /// polygon or mass, std::runtime_error when MuJoCo rejects the model.
+  PhysicsScene(const SceneSpec& spec, const SimulationSettings& settings);
+  ~PhysicsScene();
+  PhysicsScene(PhysicsScene&&) noexcept;
+  PhysicsScene& operator=(PhysicsScene&&) noexcept;
+
+  /// Where finger i (0 or 1) is driven to from now on, world frame, and its velocity
+  /// there (used by the kinematic drive).
+  void SetFingerTarget(int i, const Vec2& p_W, const Vec2& v_W = Vec2::Zero());
+  /// A constant world force applied at body point p_B of the object from now on.
+  void SetObjectForce(const Vec2& p_B, const Vec2& f_W);
+  /// One timestep.
+  void Step();
+  /// Steps until time() has advanced by at least `seconds`.
+  void Advance(double seconds);
+
+  double time() const;
+  /// Object pose (x, y, theta).
+  Vec3 ObjectPose() const;
+  /// Object velocity (vx, vy, omega).
+  Vec3 ObjectVelocity() const;
+  /// Centre of finger i, world frame.
+  Vec2 FingerPosition(int i) const;
+  int finger_count() const;
+  ContactReport Contacts() const;
+  /// Hash of the whole simulation state (time, positions, velocities), for determinism.
+  std::uint64_t StateHash() const;
+  /// The generated MJCF text.
+  const std::string& mjcf() const;
+  /// Number of convex pieces the object was split into.
+  int piece_count() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace tippick

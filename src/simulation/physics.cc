@@ -1,0 +1,355 @@
+#include "tippick/simulation/physics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <sstream>
+
+#include "tippick/errors.h"
+#include "tippick/geometry/polygon.h"
+
+namespace tippick {
+namespace {
+
+// A rigid planar transform: p -> R(theta) p + t.
+struct Pose2 {
+  Vec2 t = Vec2::Zero();
+  double theta = 0;
+  Vec2 Apply(const Vec2& p) const { return Rotate(theta, p) + t; }
+  Pose2 Inverse() const { return {-Rotate(-theta, t), -theta}; }
+  Pose2 Then(const Pose2& b) const { return {Apply(b.t), theta + b.theta}; }  // this * b
+};
+
+Pose2 PoseOf(const Vec3& p) { return {p.head<2>(), p.z()}; }
+
+// The gripper frame: origin at finger 1's centre, x towards finger 2.
+Pose2 GripperFrame(const Vec2& c1, const Vec2& c2) {
+  const Vec2 d = c2 - c1;
+  return {c1, std::atan2(d.y(), d.x())};
+}
+
+// Largest distance between where two poses put the object's hull vertices.
+double HullDistance(const std::vector<Vec2>& hull, const Pose2& a, const Pose2& b) {
+  double worst = 0;
+  for (const Vec2& v : hull) worst = std::max(worst, (a.Apply(v) - b.Apply(v)).norm());
+  return worst;
+}
+
+const PlanContact* FindContact(const Waypoint& w, const std::string& with) {
+  for (const PlanContact& c : w.contacts)
+    if (c.with == with) return &c;
+  return nullptr;
+}
+
+// Finger centres along the plan: each finger's surface on its contact point, the
+// radius displacement blended over the stretches where the finger touches nothing.
+std::vector<std::array<Vec2, 2>> FingerCentres(const Plan& plan, const Vec2& offset,
+                                               double clearance) {
+  const std::size_t n = plan.waypoints.size();
+  std::vector<std::array<Vec2, 2>> centres(n);
+  for (int i = 0; i < 2; ++i) {
+    const std::string name = i == 0 ? "finger1" : "finger2";
+    std::vector<std::optional<Vec2>> shift(n);
+    for (std::size_t k = 0; k < n; ++k)
+      if (const PlanContact* c = FindContact(plan.waypoints[k], name))
+        shift[k] = -(plan.finger_radius + clearance) * c->normal.normalized();
+    for (std::size_t k = 0; k < n; ++k) {
+      Vec2 s = Vec2::Zero();
+      if (shift[k]) {
+        s = *shift[k];
+      } else {
+        std::optional<std::size_t> before, after;
+        for (std::size_t j = k; j-- > 0;)
+          if (shift[j]) { before = j; break; }
+        for (std::size_t j = k + 1; j < n; ++j)
+          if (shift[j]) { after = j; break; }
+        if (before && after) {
+          const double u = double(k - *before) / double(*after - *before);
+          s = (1 - u) * *shift[*before] + u * *shift[*after];
+        } else if (before) {
+          s = *shift[*before];
+        } else if (after) {
+          s = *shift[*after];
+        }
+      }
+      centres[k][static_cast<std::size_t>(i)] = plan.waypoints[k].fingers[static_cast<std::size_t>(i)] + s + offset;
+    }
+  }
+  return centres;
+}
+
+// Polygon vertices that waypoint w has on the ground.
+std::vector<int> GroundVertices(const Plan& plan, const Waypoint& w) {
+  std::vector<int> out;
+  const Pose2 inv = PoseOf(w.object_pose).Inverse();
+  for (const PlanContact& c : w.contacts) {
+    if (c.with != "ground") continue;
+    const Vec2 p_B = inv.Apply(c.point);
+    int best = -1;
+    double best_d = 1e-4;
+    for (std::size_t v = 0; v < plan.polygon.size(); ++v) {
+      const double d = (plan.polygon[v] - p_B).norm();
+      if (d < best_d) { best_d = d; best = static_cast<int>(v); }
+    }
+    if (best >= 0) out.push_back(best);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// The plan as a function of plan time: segment lookup and linear interpolation.
+class PlanTrack {
+ public:
+  PlanTrack(const Plan& plan, const Vec2& finger_offset, double clearance)
+      : plan_(plan), centres_(FingerCentres(plan, finger_offset, clearance)) {
+    for (const Waypoint& w : plan.waypoints) ground_.push_back(GroundVertices(plan, w));
+  }
+  double start() const { return plan_.waypoints.front().t; }
+  double end() const { return plan_.waypoints.back().t; }
+
+  // Moves the segment cursor to plan time tau (monotone in tau).
+  void Seek(double tau) {
+    const std::size_t last = plan_.waypoints.size() - 1;
+    while (k_ + 1 < last && plan_.waypoints[k_ + 1].t <= tau) ++k_;
+    if (last == 0) { u_ = 0; return; }
+    const double t0 = plan_.waypoints[k_].t, t1 = plan_.waypoints[k_ + 1].t;
+    u_ = t1 > t0 ? std::clamp((tau - t0) / (t1 - t0), 0.0, 1.0) : 1.0;
+  }
+  std::size_t next() const { return std::min(k_ + 1, plan_.waypoints.size() - 1); }
+  Vec2 Centre(int i) const {
+    const auto f = static_cast<std::size_t>(i);
+    return (1 - u_) * centres_[k_][f] + u_ * centres_[next()][f];
+  }
+  Vec2 CentreAt(std::size_t k, int i) const { return centres_[k][static_cast<std::size_t>(i)]; }
+  Pose2 ObjectPose() const {
+    const Vec3 p = (1 - u_) * plan_.waypoints[k_].object_pose + u_ * plan_.waypoints[next()].object_pose;
+    return PoseOf(p);
+  }
+  int step() const { return plan_.waypoints[next()].step; }
+  // Vertices on the ground at both ends of the current segment.
+  std::vector<int> Ground() const {
+    std::vector<int> both;
+    std::set_intersection(ground_[k_].begin(), ground_[k_].end(), ground_[next()].begin(),
+                          ground_[next()].end(), std::back_inserter(both));
+    return both;
+  }
+  bool Held() const { return ground_[k_].empty() && ground_[next()].empty(); }
+
+ private:
+  const Plan& plan_;
+  std::vector<std::array<Vec2, 2>> centres_;
+  std::vector<std::vector<int>> ground_;
+  std::size_t k_ = 0;
+  double u_ = 0;
+};
+
+std::string Mm(double metres) {
+  std::ostringstream s;
+  s.precision(3);
+  s << metres * 1000 << " mm";
+  return s.str();
+}
+
+}  // namespace
+
+const char* FailureReasonName(FailureReason reason) {
+  switch (reason) {
+    case FailureReason::kNone: return "none";
+    case FailureReason::kSlidAtPivot: return "slid_at_pivot";
+    case FailureReason::kDroppedInRegrasp: return "dropped_in_regrasp";
+    case FailureReason::kSlippedOutOfGrasp: return "slipped_out_of_grasp";
+    case FailureReason::kKnockedOver: return "knocked_over";
+    case FailureReason::kFingersMissed: return "fingers_missed";
+  }
+  return "unknown";
+}
+
+SceneSpec SceneOfPlan(const Plan& plan, const PhysicalPerturbation& perturbation,
+                      double finger_clearance) {
+  if (plan.status != "solved" || plan.waypoints.empty())
+    ThrowInvalidData("simulation: the plan is not solved or has no waypoints");
+  if (!(perturbation.mass_scale > 0) || !(perturbation.mu_ground_scale >= 0) ||
+      !(perturbation.mu_finger_scale >= 0))
+    ThrowInvalidData("simulation: mass scale must be positive, friction scales non-negative");
+  SceneSpec spec;
+  spec.object.polygon = plan.polygon;
+  spec.object.com = plan.com + perturbation.com_offset;
+  spec.object.mass = plan.mass * perturbation.mass_scale;
+  spec.object.pose = plan.waypoints.front().object_pose;
+  spec.mu_ground = plan.mu_ground * perturbation.mu_ground_scale;
+  spec.mu_finger = plan.mu_finger * perturbation.mu_finger_scale;
+  spec.finger_radius = plan.finger_radius;
+  const std::vector<std::array<Vec2, 2>> centres = FingerCentres(plan, perturbation.finger_offset, finger_clearance);
+  spec.fingers = {centres.front()[0], centres.front()[1]};
+  spec.gravity = Vec2(0, -plan.gravity);
+  return spec;
+}
+
+SimulationResult SimulatePlan(const Plan& plan, const SimulationSettings& settings,
+                              const PhysicalPerturbation& perturbation,
+                              std::vector<SimulationSample>* trace) {
+  const SceneSpec spec = SceneOfPlan(plan, perturbation, settings.finger_clearance);
+  if (!(settings.time_scale > 0) || !(settings.settle_time >= 0) || !(settings.hold_time >= 0))
+    ThrowInvalidData("simulation: time scale must be positive, settle and hold times >= 0");
+  PhysicsScene scene(spec, settings);
+  PlanTrack track(plan, perturbation.finger_offset, settings.finger_clearance);
+  const std::vector<Vec2> hull = ConvexHull(plan.polygon);
+  const bool place = plan.task == "place";
+
+  const double plan_start = settings.settle_time;
+  const double plan_end = plan_start + (track.end() - track.start()) * settings.time_scale;
+  const double retreat = place ? 0.5 : 0.0;  // a place lets go: fingers back off 10 mm
+  const double total = plan_end + retreat + settings.hold_time;
+  const std::size_t last = plan.waypoints.size() - 1;
+  std::array<Vec2, 2> away{Vec2::Zero(), Vec2::Zero()};
+  if (place) {
+    // Back off along the outward normal of each finger's last contact.
+    for (int i = 0; i < 2; ++i) {
+      const std::string name = i == 0 ? "finger1" : "finger2";
+      for (std::size_t k = last + 1; k-- > 0;)
+        if (const PlanContact* c = FindContact(plan.waypoints[k], name)) {
+          away[static_cast<std::size_t>(i)] = -0.010 * c->normal.normalized();
+          break;
+        }
+    }
+  }
+
+  SimulationResult result;
+  bool touched = false;
+  bool failed = false;
+  bool held = false;       // in a stretch the plan holds in the fingers alone
+  Pose2 grasp_ref;         // object-in-gripper error at the start of that stretch
+  const int check_every = std::max(1, static_cast<int>(std::lround(0.002 / settings.timestep)));
+  long long n = 0;
+  auto fail = [&](FailureReason reason, const std::string& message, int step) {
+    result.reason = reason;
+    result.message = message;
+    result.failure_time = scene.time();
+    result.failure_step = step;
+    failed = true;
+  };
+
+  // Finger targets at simulation time t (moves the track's cursor to t).
+  auto targets_at = [&](double t) {
+    track.Seek(track.start() + std::clamp(t - plan_start, 0.0, plan_end - plan_start) /
+                                   settings.time_scale);
+    const double r = place ? std::clamp((t - plan_end) / std::max(retreat, 1e-9), 0.0, 1.0) : 0.0;
+    return std::array<Vec2, 2>{track.Centre(0) + r * away[0], track.Centre(1) + r * away[1]};
+  };
+
+  while (!failed && scene.time() < total - 0.5 * settings.timestep) {
+    const double t = scene.time();
+    const std::array<Vec2, 2> now = targets_at(t);
+    const std::array<Vec2, 2> next = targets_at(t + settings.timestep);  // leaves the track at t + dt
+    for (int i = 0; i < 2; ++i) {
+      const auto f = static_cast<std::size_t>(i);
+      scene.SetFingerTarget(i, now[f], (next[f] - now[f]) / settings.timestep);
+    }
+    scene.Step();
+    ++n;
+    if (n % check_every != 0) continue;
+
+    const int step = track.step();
+    const std::string& kind = plan.steps.empty() ? std::string() : plan.steps[static_cast<std::size_t>(std::clamp(step, 0, int(plan.steps.size()) - 1))].kind;
+    const Vec3 pose3 = scene.ObjectPose();
+    if (!pose3.allFinite()) {
+      fail(FailureReason::kKnockedOver, "the simulation diverged", step);
+      break;
+    }
+    const Pose2 actual = PoseOf(pose3);
+    const Pose2 planned = track.ObjectPose();
+    const ContactReport contacts = scene.Contacts();
+    if (trace) {
+      SimulationSample sample;
+      sample.t = scene.time();
+      sample.step = step;
+      sample.pose = pose3;
+      sample.planned_pose = Vec3(planned.t.x(), planned.t.y(), planned.theta);
+      sample.fingers = {scene.FingerPosition(0), scene.FingerPosition(1)};
+      sample.contacts = contacts;
+      trace->push_back(sample);
+    }
+    touched = touched || contacts.finger_contacts[0] > 0 || contacts.finger_contacts[1] > 0;
+
+    // A planned ground contact must stay where the plan keeps it.
+    double pivot_slip = 0;
+    for (int v : track.Ground()) {
+      const Vec2 p = plan.polygon[static_cast<std::size_t>(v)];
+      pivot_slip = std::max(pivot_slip, std::abs(actual.Apply(p).x() - planned.Apply(p).x()));
+    }
+    result.max_pivot_slip = std::max(result.max_pivot_slip, pivot_slip);
+
+    // Drift of the object in the gripper frame while the fingers alone hold it.
+    const bool now_held = place ? (track.Held() && t < plan_end) : (track.Held() || t >= plan_end);
+    if (now_held) {
+      const Pose2 g_act = GripperFrame(scene.FingerPosition(0), scene.FingerPosition(1));
+      const Pose2 g_plan = GripperFrame(track.Centre(0), track.Centre(1));
+      const Pose2 rel = g_plan.Inverse().Then(planned).Inverse().Then(g_act.Inverse().Then(actual));
+      if (!held) grasp_ref = rel;
+      held = true;
+      const double slip = HullDistance(hull, rel, grasp_ref);
+      result.max_grasp_slip = std::max(result.max_grasp_slip, slip);
+      if (slip > settings.grasp_slip_limit) {
+        fail(FailureReason::kSlippedOutOfGrasp,
+             "the object slipped " + Mm(slip) + " in the fingers' frame", step);
+        break;
+      }
+    } else {
+      held = false;
+    }
+
+    const double error = HullDistance(hull, actual, planned);
+    result.max_tracking_error = std::max(result.max_tracking_error, error);
+    if (pivot_slip > settings.pivot_slip_limit && t < plan_end) {
+      fail(FailureReason::kSlidAtPivot,
+           "a ground contact slid " + Mm(pivot_slip) + " during " + kind, step);
+      break;
+    }
+    if (error > settings.track_limit && t <= plan_end) {
+      std::string what = "the object is " + Mm(error) + " off its planned pose during " + kind;
+      if (!touched)
+        fail(FailureReason::kFingersMissed, what + " and no finger has touched it", step);
+      else if (kind == "regrasp")
+        fail(FailureReason::kDroppedInRegrasp, what, step);
+      else if (kind == "lift")
+        fail(FailureReason::kSlippedOutOfGrasp, what, step);
+      else
+        fail(FailureReason::kKnockedOver, what, step);
+      break;
+    }
+  }
+
+  result.sim_time = scene.time();
+  result.sim_steps = n;
+  result.final_pose = scene.ObjectPose();
+  const Pose2 final_pose = PoseOf(result.final_pose);
+  double lowest = 1e300;
+  for (const Vec2& v : hull) lowest = std::min(lowest, final_pose.Apply(v).y());
+  result.final_height = lowest;
+  result.state_hash = scene.StateHash();
+  if (!failed) {
+    const int step = plan.waypoints.back().step;
+    if (!place) {
+      if (lowest < settings.min_final_height)
+        fail(FailureReason::kSlippedOutOfGrasp,
+             "the object ends " + Mm(lowest) + " above the ground (needs " +
+                 Mm(settings.min_final_height) + ")", step);
+    } else {
+      const Vec3 v = scene.ObjectVelocity();
+      const double error = HullDistance(hull, final_pose, PoseOf(plan.waypoints.back().object_pose));
+      int on_ground = 0;
+      for (const Vec2& p : hull) on_ground += final_pose.Apply(p).y() < 0.001;
+      const ContactReport contacts = scene.Contacts();
+      if (on_ground < 2 || error > settings.track_limit || v.head<2>().norm() > 0.002 ||
+          std::abs(v.z()) > 0.02 || contacts.finger_contacts[0] + contacts.finger_contacts[1] > 0)
+        fail(FailureReason::kKnockedOver,
+             "after release the object is not resting on its planned edge (" + Mm(error) +
+                 " off, " + std::to_string(on_ground) + " hull vertices on the ground)", step);
+    }
+  }
+  result.success = !failed;
+  if (result.success) result.failure_time = -1;
+  return result;
+}
+
+}  // namespace tippick

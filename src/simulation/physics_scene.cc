@@ -1,0 +1,253 @@
+#include "tippick/simulation/physics_scene.h"
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cstring>
+#include <mutex>
+#include <stdexcept>
+
+#include "simulation/mjcf_builder.h"
+#include "tippick/errors.h"
+
+namespace tippick {
+namespace {
+
+// MuJoCo's XML compiler keeps global state while it parses.
+std::mutex& LoaderMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+mjModel* LoadFromMemory(const std::string& xml) {
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  const char* name = "tippick_scene.xml";
+  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0)
+    throw std::runtime_error("simulation: cannot create the in-memory model file");
+  const int index = mj_findFileVFS(vfs.get(), name);
+  std::memcpy(vfs->filedata[index], xml.data(), xml.size());
+  char error[1024] = "";
+  mjModel* model = nullptr;
+  {
+    std::lock_guard<std::mutex> lock(LoaderMutex());
+    model = mj_loadXML(name, vfs.get(), error, sizeof error);
+  }
+  mj_deleteVFS(vfs.get());
+  if (!model) throw std::runtime_error(std::string("simulation: MuJoCo rejected the model: ") + error);
+  return model;
+}
+
+int Id(const mjModel* m, int type, const std::string& name) {
+  const int id = mj_name2id(m, type, name.c_str());
+  if (id < 0) throw std::runtime_error("simulation: model has no " + name);
+  return id;
+}
+
+}  // namespace
+
+struct PhysicsScene::Impl {
+  mjModel* m = nullptr;
+  mjData* d = nullptr;
+  std::string xml;
+  int pieces = 0;
+  int object_body = -1;
+  int object_qpos = -1;  // x, y, theta in a row
+  int object_dof = -1;
+  int ground_geom = -1;
+  int first_piece = -1;  // piece geoms are consecutive
+  int nfingers = 0;
+  std::array<int, 2> finger_body{-1, -1};
+  std::array<int, 2> finger_geom{-1, -1};
+  std::array<int, 2> finger_dof_x{-1, -1};  // plane x; plane y follows in the servo model
+  std::array<int, 2> finger_dof_y{-1, -1};
+  std::array<int, 2> mocap{-1, -1};
+  std::array<int, 2> actuator{-1, -1};  // x; y is the next one
+  bool kinematic = false;
+  std::array<Vec2, 2> target{Vec2::Zero(), Vec2::Zero()};
+  std::array<Vec2, 2> target_velocity{Vec2::Zero(), Vec2::Zero()};
+  std::array<Vec2, 2> finger_start{Vec2::Zero(), Vec2::Zero()};
+  bool has_force = false;
+  Vec2 force_point_B = Vec2::Zero();
+  Vec2 force_W = Vec2::Zero();
+  Vec2 gravity = Vec2::Zero();
+  double finger_mass = 0;
+
+  ~Impl() {
+    if (d) mj_deleteData(d);
+    if (m) mj_deleteModel(m);
+  }
+
+  // Which of the scene's parts geom g is: 0 ground, 1 + i finger i, -1 object or other.
+  int PartOf(int g) const {
+    if (g == ground_geom) return 0;
+    for (int i = 0; i < nfingers; ++i)
+      if (g == finger_geom[i]) return 1 + i;
+    return -1;
+  }
+};
+
+PhysicsScene::PhysicsScene(const SceneSpec& spec, const SimulationSettings& settings)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& s = *impl_;
+  s.xml = sim::BuildMjcf(spec, settings, &s.pieces);
+  s.m = LoadFromMemory(s.xml);
+  s.d = mj_makeData(s.m);
+  if (!s.d) throw std::runtime_error("simulation: cannot allocate MuJoCo data");
+  s.object_body = Id(s.m, mjOBJ_BODY, sim::kObjectBody);
+  const int jx = Id(s.m, mjOBJ_JOINT, "object_x");
+  s.object_qpos = s.m->jnt_qposadr[jx];
+  s.object_dof = s.m->jnt_dofadr[jx];
+  if (spec.ground) s.ground_geom = Id(s.m, mjOBJ_GEOM, sim::kGroundGeom);
+  s.first_piece = Id(s.m, mjOBJ_GEOM, "piece0");
+  s.nfingers = static_cast<int>(spec.fingers.size());
+  s.gravity = spec.gravity;
+  s.kinematic = settings.finger_drive == FingerDrive::kKinematic;
+  s.finger_mass = s.kinematic ? settings.kinematic_finger_mass : settings.finger_mass;
+  for (int i = 0; i < s.nfingers; ++i) {
+    const std::string name = "finger" + std::to_string(i);
+    s.finger_body[i] = Id(s.m, mjOBJ_BODY, name);
+    s.finger_geom[i] = Id(s.m, mjOBJ_GEOM, name);
+    s.finger_dof_x[i] = s.m->jnt_dofadr[Id(s.m, mjOBJ_JOINT, name + "_x")];
+    s.finger_dof_y[i] = s.m->jnt_dofadr[Id(s.m, mjOBJ_JOINT, name + "_y")];
+    s.finger_start[i] = spec.fingers[i];
+    s.target[i] = spec.fingers[i];
+    if (s.kinematic) continue;
+    if (settings.finger_drive == FingerDrive::kMocapWeld)
+      s.mocap[i] = s.m->body_mocapid[Id(s.m, mjOBJ_BODY, "target" + std::to_string(i))];
+    else
+      s.actuator[i] = 2 * i;
+  }
+  s.d->qpos[s.object_qpos + 0] = spec.object.pose.x();
+  s.d->qpos[s.object_qpos + 1] = spec.object.pose.y();
+  s.d->qpos[s.object_qpos + 2] = spec.object.pose.z();
+  mj_forward(s.m, s.d);
+}
+
+PhysicsScene::~PhysicsScene() = default;
+PhysicsScene::PhysicsScene(PhysicsScene&&) noexcept = default;
+PhysicsScene& PhysicsScene::operator=(PhysicsScene&&) noexcept = default;
+
+void PhysicsScene::SetFingerTarget(int i, const Vec2& p_W, const Vec2& v_W) {
+  Impl& s = *impl_;
+  if (i < 0 || i >= s.nfingers) throw std::out_of_range("simulation: no finger " + std::to_string(i));
+  s.target[i] = p_W;
+  s.target_velocity[i] = v_W;
+  if (s.kinematic) return;
+  if (s.mocap[i] >= 0) {
+    s.d->mocap_pos[3 * s.mocap[i] + 0] = p_W.x();
+    s.d->mocap_pos[3 * s.mocap[i] + 2] = p_W.y();
+  } else {
+    s.d->ctrl[s.actuator[i] + 0] = p_W.x() - s.finger_start[i].x();
+    s.d->ctrl[s.actuator[i] + 1] = p_W.y() - s.finger_start[i].y();
+  }
+}
+
+void PhysicsScene::SetObjectForce(const Vec2& p_B, const Vec2& f_W) {
+  impl_->has_force = f_W.x() != 0 || f_W.y() != 0;
+  impl_->force_point_B = p_B;
+  impl_->force_W = f_W;
+}
+
+void PhysicsScene::Step() {
+  Impl& s = *impl_;
+  mju_zero(s.d->qfrc_applied, s.m->nv);
+  if (s.has_force) {
+    const Vec3 pose = ObjectPose();
+    const Vec2 p_W = Rotate(pose.z(), s.force_point_B) + pose.head<2>();
+    const mjtNum force[3] = {s.force_W.x(), 0, s.force_W.y()};
+    const mjtNum torque[3] = {0, 0, 0};
+    const mjtNum point[3] = {p_W.x(), 0, p_W.y()};
+    mj_applyFT(s.m, s.d, force, torque, point, s.object_body, s.d->qfrc_applied);
+  }
+  // The fingers' own weight is carried by the arm, not by their drive.
+  for (int i = 0; i < s.nfingers; ++i) {
+    if (s.kinematic) {
+      // Exactly on the path, moving with it: the contacts see the true relative velocity.
+      s.d->qpos[s.m->jnt_qposadr[s.m->dof_jntid[s.finger_dof_x[i]]]] = s.target[i].x() - s.finger_start[i].x();
+      s.d->qpos[s.m->jnt_qposadr[s.m->dof_jntid[s.finger_dof_y[i]]]] = s.target[i].y() - s.finger_start[i].y();
+      s.d->qvel[s.finger_dof_x[i]] = s.target_velocity[i].x();
+      s.d->qvel[s.finger_dof_y[i]] = s.target_velocity[i].y();
+    }
+    s.d->qfrc_applied[s.finger_dof_x[i]] -= s.finger_mass * s.gravity.x();
+    s.d->qfrc_applied[s.finger_dof_y[i]] -= s.finger_mass * s.gravity.y();
+  }
+  mj_step(s.m, s.d);
+}
+
+void PhysicsScene::Advance(double seconds) {
+  const double end = time() + seconds - 0.5 * impl_->m->opt.timestep;
+  while (time() < end) Step();
+}
+
+double PhysicsScene::time() const { return impl_->d->time; }
+
+Vec3 PhysicsScene::ObjectPose() const {
+  const mjtNum* q = impl_->d->qpos + impl_->object_qpos;
+  return Vec3(q[0], q[1], q[2]);
+}
+
+Vec3 PhysicsScene::ObjectVelocity() const {
+  const mjtNum* v = impl_->d->qvel + impl_->object_dof;
+  return Vec3(v[0], v[1], v[2]);
+}
+
+Vec2 PhysicsScene::FingerPosition(int i) const {
+  const Impl& s = *impl_;
+  if (i < 0 || i >= s.nfingers) throw std::out_of_range("simulation: no finger " + std::to_string(i));
+  const mjtNum* p = s.d->xpos + 3 * s.finger_body[i];
+  return Vec2(p[0], p[2]);
+}
+
+int PhysicsScene::finger_count() const { return impl_->nfingers; }
+
+ContactReport PhysicsScene::Contacts() const {
+  const Impl& s = *impl_;
+  ContactReport report;
+  for (int c = 0; c < s.d->ncon; ++c) {
+    const mjContact& con = s.d->contact[c];
+    if (con.efc_address < 0) continue;
+    mjtNum f[6];
+    mj_contactForce(s.m, s.d, c, f);
+    if (f[0] <= 1e-9) continue;
+    // Contact frame rows: normal (geom1 -> geom2), two tangents; the force acts on geom2.
+    const mjtNum* fr = con.frame;
+    Vec2 w(f[0] * fr[0] + f[1] * fr[3] + f[2] * fr[6], f[0] * fr[2] + f[1] * fr[5] + f[2] * fr[8]);
+    int part = s.PartOf(con.geom1);
+    if (part < 0) {
+      part = s.PartOf(con.geom2);
+      w = -w;
+    }
+    const double depth = -con.dist;
+    if (part == 0) {
+      report.ground_depth = std::max(report.ground_depth, depth);
+      report.ground_force += w;
+      ++report.ground_contacts;
+    } else if (part > 0) {
+      report.finger_force[part - 1] += w;
+      report.finger_depth[part - 1] = std::max(report.finger_depth[part - 1], depth);
+      ++report.finger_contacts[part - 1];
+    }
+  }
+  return report;
+}
+
+std::uint64_t PhysicsScene::StateHash() const {
+  const Impl& s = *impl_;
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](const void* data, std::size_t bytes) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < bytes; ++i) h = (h ^ p[i]) * 1099511628211ull;
+  };
+  mix(&s.d->time, sizeof(mjtNum));
+  mix(s.d->qpos, sizeof(mjtNum) * s.m->nq);
+  mix(s.d->qvel, sizeof(mjtNum) * s.m->nv);
+  if (s.m->nmocap) mix(s.d->mocap_pos, sizeof(mjtNum) * 3 * s.m->nmocap);
+  return h;
+}
+
+const std::string& PhysicsScene::mjcf() const { return impl_->xml; }
+
+int PhysicsScene::piece_count() const { return impl_->pieces; }
+
+}  // namespace tippick

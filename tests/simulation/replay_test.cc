@@ -1,0 +1,134 @@
+// Physics replay of planned picks and places: verified plans work noise-free, plans
+// that cannot work fail with the right reason, and a replay is deterministic.
+
+#include <string>
+
+#include <catch2/catch.hpp>
+
+#include "tippick/io/object_file.h"
+#include "tippick/planning/analytic_planner.h"
+#include "tippick/simulation/physics.h"
+
+namespace tippick {
+namespace {
+
+// A verified analytic plan of a bundled object (data/benchmarks/table1.yaml deltas).
+Plan BundledPlan(const std::string& object, double delta, const std::string& surface,
+                 const std::string& task = "pick") {
+  const SurfaceTable surfaces = BundledSurfaces();
+  const ObjectModel model =
+      ReadObjectFile(std::string(TIPPICK_SOURCE_DATA_DIR) + "/objects/" + object + ".yaml", surfaces);
+  PlanningProblem problem(model, GripperSpec{delta, 0.004});
+  problem.mu_ground = surfaces.at(surface);
+  if (model.mu_finger) problem.mu_finger = *model.mu_finger;
+  problem.task = task;
+  Plan plan = PlanAnalytic(problem);
+  REQUIRE(plan.status == "solved");
+  return plan;
+}
+
+Plan Container() { return BundledPlan("beverage_container", 0.059, "rubber"); }
+
+void RequireSuccess(const SimulationResult& r) {
+  INFO(FailureReasonName(r.reason) << ": " << r.message << " at t = " << r.failure_time);
+  REQUIRE(r.success);
+  CHECK(r.reason == FailureReason::kNone);
+  CHECK(r.failure_time == -1.0);
+}
+
+TEST_CASE("noise-free verified picks and places of bundled objects succeed", "[simulation]") {
+  struct Case {
+    const char* object;
+    double delta;
+    const char* surface;
+    const char* task;
+  };
+  for (const Case c : {Case{"beverage_container", 0.059, "rubber", "pick"},
+                       Case{"beverage_container", 0.059, "rubber", "place"},
+                       Case{"oil_can", 0.0605, "rubber", "pick"},
+                       Case{"bottle_brush", 0.050, "rubber", "pick"},
+                       Case{"potato_chip_carton", 0.0605, "mdf", "place"}}) {
+    INFO(c.object << " " << c.task << " on " << c.surface);
+    const Plan plan = BundledPlan(c.object, c.delta, c.surface, c.task);
+    const SimulationResult r = SimulatePlan(plan);
+    RequireSuccess(r);
+    CHECK(r.max_pivot_slip < 0.003);
+    CHECK(r.max_grasp_slip < 0.003);
+    if (std::string(c.task) == "pick") CHECK(r.final_height >= 0.005);
+    CHECK(r.sim_time > plan.waypoints.back().t);
+  }
+}
+
+TEST_CASE("fingers that miss the object fail as fingers_missed", "[simulation]") {
+  PhysicalPerturbation above;
+  above.finger_offset = Vec2(0, 0.05);  // 5 cm up: the fingers sweep over the container
+  const SimulationResult r = SimulatePlan(Container(), SimulationSettings{}, above);
+  CHECK_FALSE(r.success);
+  CHECK(r.reason == FailureReason::kFingersMissed);
+  CHECK(r.failure_time > 0);
+  CHECK(r.failure_step >= 1);
+}
+
+TEST_CASE("ground friction far below what the plan needs: slid at the pivot", "[simulation]") {
+  PhysicalPerturbation slippery;
+  slippery.mu_ground_scale = 0.1;  // 0.09 instead of rubber's 0.9
+  const SimulationResult r = SimulatePlan(Container(), SimulationSettings{}, slippery);
+  CHECK_FALSE(r.success);
+  CHECK(r.reason == FailureReason::kSlidAtPivot);
+  CHECK(r.max_pivot_slip > 0.003);
+}
+
+TEST_CASE("frictionless fingers fail", "[simulation]") {
+  PhysicalPerturbation slippery;
+  slippery.mu_finger_scale = 0.0;
+  const SimulationResult r = SimulatePlan(Container(), SimulationSettings{}, slippery);
+  INFO(FailureReasonName(r.reason) << ": " << r.message);
+  CHECK_FALSE(r.success);
+  CHECK(r.reason != FailureReason::kNone);
+}
+
+TEST_CASE("a CoM moved out of the grasp's support fails", "[simulation]") {
+  PhysicalPerturbation heavy_side;
+  heavy_side.com_offset = Vec2(-0.06, 0);  // outside the 70 mm base, beyond the lift's fingers
+  const SimulationResult r = SimulatePlan(Container(), SimulationSettings{}, heavy_side);
+  CHECK_FALSE(r.success);
+  CHECK(r.reason == FailureReason::kSlippedOutOfGrasp);
+}
+
+TEST_CASE("a replay is deterministic bit for bit", "[simulation]") {
+  const Plan plan = Container();
+  PhysicalPerturbation p;
+  p.com_offset = Vec2(0.001, -0.002);
+  p.mass_scale = 1.1;
+  p.mu_ground_scale = 0.9;
+  const SimulationResult a = SimulatePlan(plan, SimulationSettings{}, p);
+  const SimulationResult b = SimulatePlan(plan, SimulationSettings{}, p);
+  CHECK(a.success == b.success);
+  CHECK(a.state_hash == b.state_hash);
+  CHECK(a.sim_steps == b.sim_steps);
+  CHECK(a.final_pose == b.final_pose);
+  CHECK(a.max_grasp_slip == b.max_grasp_slip);
+  CHECK(a.max_pivot_slip == b.max_pivot_slip);
+}
+
+TEST_CASE("the model is built from the plan: pieces, mass, friction", "[simulation]") {
+  const Plan plan = Container();
+  SceneSpec spec = SceneOfPlan(plan);
+  PhysicsScene scene(spec, SimulationSettings{});
+  CHECK(scene.piece_count() == 1);  // the trapezoid is convex
+  CHECK(scene.mjcf().find("cone=\"elliptic\"") != std::string::npos);
+  // A concave L splits into convex pieces and rests with its weight on the ground.
+  SceneSpec l;
+  l.object.polygon = {{0, 0}, {0.06, 0}, {0.06, 0.02}, {0.02, 0.02}, {0.02, 0.08}, {0, 0.08}};
+  l.object.com = Vec2(0.02, 0.025);
+  l.object.mass = 0.3;
+  PhysicsScene ls(l, SimulationSettings{});
+  CHECK(ls.piece_count() == 2);
+  ls.Advance(0.5);
+  CHECK(ls.Contacts().ground_force.y() == Approx(0.3 * kStandardGravity).epsilon(1e-3));
+  CHECK(std::abs(ls.ObjectPose().z()) < 1e-4);
+  CHECK_THROWS(SimulatePlan(Plan{}));
+}
+
+}  // namespace
+}  // namespace tippick
