@@ -65,6 +65,8 @@ add_library(tippick SHARED
   src/simulation/mjcf_builder.cc
   src/simulation/physics_scene.cc
   src/simulation/physics.cc
+  src/simulation/monte_carlo.cc
+  src/io/simulation_report.cc
 )
 add_library(tippick::tippick ALIAS tippick)
 target_include_directories(tippick
@@ -112,6 +114,7 @@ if(TIPPICK_BUILD_APPS)
     apps/tippick/trajectory.cc
     apps/tippick/render.cc
     apps/tippick/bench.cc
+    apps/tippick/simulate.cc
     apps/tippick/commands.h
   )
   set_target_properties(tippick_cli PROPERTIES OUTPUT_NAME tippick)
@@ -163,6 +166,7 @@ if(TIPPICK_BUILD_TESTS)
     tests/io/svg_render_test.cc
     tests/simulation/calibration_test.cc
     tests/simulation/replay_test.cc
+    tests/simulation/monte_carlo_test.cc
   )
   target_link_libraries(tippick_tests PRIVATE tippick Catch2::Catch2 CGAL::CGAL)
   target_include_directories(tippick_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)

@@ -34,12 +34,6 @@ std::pair<int, int> ParseShard(const std::string& text) {
   return {i, n};
 }
 
-void MakeFolder(const std::string& path) {
-  if (mkdir(path.c_str(), 0777) != 0 && errno != EEXIST) ThrowUnreadable("cannot create the folder " + path);
-  struct stat info;
-  if (stat(path.c_str(), &info) != 0 || !S_ISDIR(info.st_mode)) ThrowUnreadable(path + " is not a folder");
-}
-
 int RunBench(const BenchOptions& o) {
   const auto [shard, shards] = ParseShard(o.shard);
   const BenchSuite suite = ReadBenchSuiteFile(o.suite);
@@ -79,6 +73,12 @@ int RunBench(const BenchOptions& o) {
 }
 
 }  // namespace
+
+void MakeFolder(const std::string& path) {
+  if (mkdir(path.c_str(), 0777) != 0 && errno != EEXIST) ThrowUnreadable("cannot create the folder " + path);
+  struct stat info;
+  if (stat(path.c_str(), &info) != 0 || !S_ISDIR(info.st_mode)) ThrowUnreadable(path + " is not a folder");
+}
 
 void RegisterBench(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<BenchOptions>();

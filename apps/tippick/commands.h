@@ -2,6 +2,8 @@
 // Subcommands of the tippick CLI. Each registers itself on the app and, when run,
 // stores its exit code; errors in input are thrown as tippick::InputError.
 
+#include <string>
+
 #include <CLI/CLI.hpp>
 
 namespace tippick::cli {
@@ -38,5 +40,12 @@ void RegisterRender(CLI::App& app, int& exit_code);
 
 /// `tippick bench SUITE.yaml -o DIR [--shard I/N] [--seed S]`.
 void RegisterBench(CLI::App& app, int& exit_code);
+
+/// `tippick simulate PLAN.json [--trials N] [--noise SPEC] [--seed S] [--json]`, or
+/// `tippick simulate --suite SUITE.yaml -o DIR`.
+void RegisterSimulate(CLI::App& app, int& exit_code);
+
+/// Creates a folder (one level) unless it exists; throws InputError(kUnreadable).
+void MakeFolder(const std::string& path);
 
 }  // namespace tippick::cli

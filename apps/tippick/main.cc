@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   RegisterRender(app, exit_code);
   RegisterTrajectory(app, exit_code);
   RegisterBench(app, exit_code);
+  RegisterSimulate(app, exit_code);
   try {
     app.parse(argc, argv);
     return exit_code;

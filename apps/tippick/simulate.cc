@@ -1,0 +1,230 @@
+// `tippick simulate PLAN.json [--trials N] [--noise SPEC] [--seed S] [--json]`: replays
+// a plan in MuJoCo, with noise, and says how often it works and why not;
+// `tippick simulate --suite SUITE.yaml -o DIR`: plans every case of a suite and
+// reports its trials beside the paper's Table I (docs/simulation.md).
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <string>
+
+#include "commands.h"
+#include "tippick/errors.h"
+#include "tippick/io/bench_suite_file.h"
+#include "tippick/io/plan_file.h"
+#include "tippick/io/simulation_report.h"
+#include "tippick/planning/analytic_planner.h"
+#include "tippick/planning/ompl_planner.h"
+#include "tippick/simulation/monte_carlo.h"
+
+namespace tippick::cli {
+namespace {
+
+struct SimulateOptions {
+  std::string plan;
+  std::string suite;
+  std::string output;
+  std::string reference;
+  std::string planner = "analytic";
+  std::optional<int> trials;
+  std::string noise = "paper";
+  std::uint64_t seed = 1;
+  double time_scale = 1.0;
+  bool json = false;
+};
+
+std::string Percent(int successes, int trials) {
+  if (trials <= 0) return "no trials";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.1f %%", 100.0 * successes / trials);
+  return buffer;
+}
+
+// A progress bar on stderr, redrawn in place on a terminal; elsewhere (a log) one
+// line per tenth of the work.
+void ShowProgress(const std::string& what, int done, int total) {
+  if (!isatty(2)) {
+    if (total >= 10 && done % (total / 10) != 0 && done != total) return;
+    std::cerr << "simulate: " << done << "/" << total << " " << what << std::endl;
+    return;
+  }
+  constexpr int kWidth = 30;
+  const int filled = total > 0 ? kWidth * done / total : kWidth;
+  std::cerr << "\rsimulate: [" << std::string(filled, '#') << std::string(kWidth - filled, '.') << "] " << done << "/"
+            << total << " " << what << "        " << std::flush;
+}
+
+void ClearProgress() {
+  if (isatty(2)) std::cerr << "\r" << std::string(100, ' ') << "\r" << std::flush;
+}
+
+// Settings of the replay: the calibrated defaults, the plan stretched in time.
+SimulationSettings Settings(const SimulateOptions& o) {
+  SimulationSettings s;
+  s.time_scale = o.time_scale;
+  return s;
+}
+
+int RunOnePlan(const SimulateOptions& o, const NoiseModel& noise, int trials) {
+  const Plan plan = ReadPlanFile(o.plan);
+  if (plan.status != "solved") {
+    ThrowInvalidData(o.plan + ": the plan's status is '" + plan.status + "'; only a solved plan can be simulated");
+  }
+  const bool bar = !o.json && trials > 1;
+  const TrialsReport report = RunTrials(plan, trials, noise, o.seed, Settings(o), [&](int done, int total) {
+    if (bar) ShowProgress("trials", done, total);
+  });
+  if (bar) ClearProgress();
+  if (o.json) {
+    std::cout << TrialsJson(report) << '\n';
+  } else {
+    std::cout << plan.task << " of " << plan.object_name << " in simulation: " << report.successes << "/"
+              << report.trials << " trials succeeded (" << Percent(report.successes, report.trials) << "; noise "
+              << NoiseSpec(noise) << ", seed " << o.seed << ")\n";
+    std::map<std::string, int> reasons;
+    for (const TrialFailure& f : report.failures) ++reasons[FailureReasonName(f.reason)];
+    for (const auto& [reason, count] : reasons) std::cout << "  " << count << " x " << reason << '\n';
+    if (!report.failures.empty()) {
+      const TrialFailure& f = report.failures.front();
+      char t[32];
+      std::snprintf(t, sizeof t, "%.3f", f.t);
+      std::cout << "  first failure: trial " << f.trial << " at t = " << t << " s: " << f.message << '\n';
+    }
+  }
+  return report.successes == report.trials ? kExitOk : kExitNo;
+}
+
+// The paper's row of each suite case, by position: the Table I suite lists the
+// table's rows in order; the task must agree.
+std::vector<std::optional<PaperRow>> PaperRows(const BenchSuite& suite, const std::string& path) {
+  std::vector<std::optional<PaperRow>> out(suite.cases.size());
+  if (path.empty()) return out;
+  const std::vector<PaperRow> rows = ReadPaperTable(path);
+  if (rows.size() != suite.cases.size()) {
+    ThrowInvalidData(path + ": " + std::to_string(rows.size()) + " rows, but the suite has " +
+                     std::to_string(suite.cases.size()) + " cases (one row per case, in order)");
+  }
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const bool pick = suite.cases[k].task == "pick";
+    if ((rows[k].task == "picking") != pick) {
+      ThrowInvalidData(path + ": row " + std::to_string(k + 1) + " is " + rows[k].task + ", case " +
+                       suite.cases[k].name + " is a " + suite.cases[k].task);
+    }
+    out[k] = rows[k];
+  }
+  return out;
+}
+
+Plan PlanCase(const PlanningProblem& problem, const SimulateOptions& o) {
+  if (o.planner == "analytic") return PlanAnalytic(problem, AnalyticPlannerOptions{});
+  OmplPlannerOptions options;
+  options.planner = o.planner.substr(5);
+  options.seed = o.seed;
+  return PlanOmpl(problem, options);
+}
+
+void WriteText(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  if (!out) ThrowUnreadable("cannot write " + path);
+}
+
+int RunSuite(const SimulateOptions& o, const NoiseModel& noise, int trials) {
+  if (o.output.empty()) throw CLI::RequiredError("-o (the report folder, with --suite)");
+  const BenchSuite suite = ReadBenchSuiteFile(o.suite);
+  std::string reference = o.reference;
+  if (reference.empty()) {
+    const std::filesystem::path beside = std::filesystem::path(o.suite).parent_path() / (suite.name + "_paper.csv");
+    if (std::filesystem::exists(beside)) reference = beside.string();
+  }
+  const std::vector<std::optional<PaperRow>> paper = PaperRows(suite, reference);
+  const SurfaceTable surfaces = BundledSurfaces();
+  MakeFolder(o.output);
+  if (o.planner != "analytic") {
+    SeedOmplOnce(o.seed);
+    SetOmplConsole(false);
+  }
+  std::vector<SimulationRow> rows;
+  const int total = trials * static_cast<int>(suite.cases.size());
+  for (std::size_t k = 0; k < suite.cases.size(); ++k) {
+    const BenchCase& c = suite.cases[k];
+    SimulationRow row;
+    row.name = c.name;
+    row.task = c.task;
+    row.surface = c.surface.value_or(c.mu_ground ? "mu=" + std::to_string(*c.mu_ground) : "object's");
+    row.paper = paper[k];
+    const Plan plan = PlanCase(LoadBenchCase(c, surfaces), o);
+    row.plan_status = plan.status == "solved" ? "solved" : plan.status + ": " + plan.reason;
+    if (plan.status == "solved") {
+      const int before = trials * static_cast<int>(k);
+      const TrialsReport report = RunTrials(plan, trials, noise, o.seed + 104729 * k, Settings(o),
+                                            [&](int done, int) { ShowProgress(c.name, before + done, total); });
+      row.trials = report.trials;
+      row.successes = report.successes;
+      for (const TrialFailure& f : report.failures) ++row.failures[FailureReasonName(f.reason)];
+    }
+    rows.push_back(row);
+  }
+  ClearProgress();
+  const std::string base = o.output + "/" + suite.name + "_simulation";
+  const std::string settings = "Planner " + o.planner + "; " + std::to_string(trials) + " trials per case; noise " +
+                               NoiseSpec(noise) + " (torque error: not applied, the replay is open loop); seed " +
+                               std::to_string(o.seed) + "; paper: " + (reference.empty() ? "none" : reference) + ".";
+  WriteText(base + ".csv", SimulationCsv(rows));
+  WriteText(base + ".md", SimulationMarkdown(rows, suite.name + " in simulation", settings));
+  WriteText(base + ".svg", SimulationSvg(rows, suite.name + ": success rate, paper vs simulation"));
+  const SimulationTotals t = TotalsOf(rows);
+  std::cout << suite.name << " in simulation: picking " << t.pick_successes << "/" << t.pick_trials << " ("
+            << Percent(t.pick_successes, t.pick_trials) << "), placing " << t.place_successes << "/" << t.place_trials
+            << " (" << Percent(t.place_successes, t.place_trials) << ")";
+  if (!reference.empty()) {
+    std::cout << "; paper: picking " << Percent(t.paper_pick_successes, t.paper_pick_trials) << ", placing "
+              << Percent(t.paper_place_successes, t.paper_place_trials);
+  }
+  std::cout << " -> " << base << ".{csv,md,svg}\n";
+  return kExitOk;
+}
+
+int RunSimulate(const SimulateOptions& o) {
+  if (o.plan.empty() == o.suite.empty()) throw CLI::ValidationError("PLAN", "give a plan file or --suite SUITE, not both");
+  if (o.trials && *o.trials < 1) throw CLI::ValidationError("--trials", "must be >= 1");
+  if (!(o.time_scale >= 1.0 && o.time_scale <= 100.0)) throw CLI::ValidationError("--time-scale", "must be in [1, 100]");
+  const std::vector<std::string>& names = OmplPlannerNames();
+  if (o.planner != "analytic" &&
+      !(o.planner.rfind("ompl:", 0) == 0 && std::find(names.begin(), names.end(), o.planner.substr(5)) != names.end())) {
+    throw CLI::ValidationError("--planner", "unknown planner '" + o.planner + "' (see tippick plan --list-planners)");
+  }
+  const NoiseModel noise = ParseNoiseSpec(o.noise);
+  // Without noise every trial is the same: one is enough unless asked for more.
+  const int trials = o.trials.value_or(noise.IsNone() ? 1 : 10);
+  return o.suite.empty() ? RunOnePlan(o, noise, trials) : RunSuite(o, noise, trials);
+}
+
+}  // namespace
+
+void RegisterSimulate(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<SimulateOptions>();
+  CLI::App* c = app.add_subcommand("simulate", "Replay a plan in a physics engine (MuJoCo): success and why not");
+  c->add_option("PLAN", o->plan, "plan file (JSON)");
+  c->add_option("--suite", o->suite, "plan and simulate every case of a suite file instead (YAML)");
+  c->add_option("-o,--output", o->output, "with --suite: folder for SUITE_simulation.{csv,md,svg}");
+  c->add_option("--paper", o->reference,
+                "with --suite: the paper's results, one row per case (default SUITE_paper.csv beside the suite)");
+  c->add_option("--planner", o->planner, "with --suite: planner of the cases (default analytic)");
+  c->add_option("--trials", o->trials, "Monte-Carlo trials (default 10; 1 with --noise none)");
+  c->add_option("--noise", o->noise,
+                "none, paper (default), or NAME=VALUE,... of com, mass, mu_ground, mu_finger, finger, torque "
+                "(docs/simulation.md)");
+  c->add_option("--seed", o->seed, "random seed of the noise (default 1)");
+  c->add_option("--time-scale", o->time_scale, "play the plan this many times slower (default 1)");
+  c->add_flag("--json", o->json, "print {trials, successes, failures} as JSON");
+  c->callback([o, &exit_code] { exit_code = RunSimulate(*o); });
+}
+
+}  // namespace tippick::cli

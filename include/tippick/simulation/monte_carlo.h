@@ -1,0 +1,83 @@
+#pragma once
+/// Monte-Carlo trials of a plan in the physics replay (simulation/physics.h): the
+/// world differs from the plan's model by sampled noise, and each trial says whether
+/// the pick or place still works, or why not.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "tippick/planning/plan.h"
+#include "tippick/simulation/physics.h"
+
+namespace tippick {
+
+/// How far the real world may be from the plan's model. Each quantity is drawn
+/// uniformly and independently per trial. Defaults: no noise.
+struct NoiseModel {
+  double com = 0.0;        ///< m: CoM offset, each body axis in [-com, com]
+  double mass = 0.0;       ///< relative: mass x [1 - mass, 1 + mass]
+  double mu_ground = 0.0;  ///< relative: ground friction x [1 - mu_ground, 1 + mu_ground]
+  double mu_finger = 0.0;  ///< relative: finger friction likewise
+  double finger = 0.0;     ///< m: gripper placement error along the object's surface at finger
+                           ///< 1's first contact, in [-finger, finger] (the approach is guarded:
+                           ///< it stops at contact, so the error is where, not how deep)
+  double torque = 0.0;     ///< relative torque-sensing error; only reactive execution senses
+                           ///< torque, so the open-loop replay records it and does not apply it
+
+  bool IsNone() const;
+};
+
+/// The paper-like model (`--noise paper`, the default): CoM +/-3 mm, mass +/-10 %,
+/// friction +/-20 % each, finger placement +/-1 mm, torque sensing +/-20 % (the paper's
+/// figure for its current-based torque estimate).
+NoiseModel PaperNoise();
+
+/// Parses a noise SPEC: "none", "paper", or a comma list of NAME=VALUE with the
+/// names of NoiseModel's fields (com, mass, mu_ground, mu_finger, finger, torque),
+/// starting from no noise, e.g. "com=0.005,mu_ground=0.3"; "paper,com=0.005" starts
+/// from the paper's model. Throws InputError(kInvalidData) naming the bad item
+/// (unknown name, not a number, negative, relative value >= 1).
+NoiseModel ParseNoiseSpec(const std::string& spec);
+
+/// The SPEC that ParseNoiseSpec reads back to the same model ("none" or every field).
+std::string NoiseSpec(const NoiseModel& noise);
+
+/// The perturbation of trial `trial` (0-based): a function of (noise, seed, trial,
+/// tangent) only, so trials can run in any order or split across processes. The
+/// placement error is along `tangent` (unit; PlacementTangent of the plan).
+PhysicalPerturbation SampleNoise(const NoiseModel& noise, std::uint64_t seed, int trial,
+                                 const Vec2& tangent = Vec2(1.0, 0.0));
+
+/// The surface tangent at finger 1's first contact (the normal turned clockwise), or
+/// +x when the first waypoint has no finger-1 contact.
+Vec2 PlacementTangent(const Plan& plan);
+
+/// One failed trial.
+struct TrialFailure {
+  int trial = 0;
+  FailureReason reason = FailureReason::kNone;
+  double t = 0.0;        ///< simulation time of the failure, s
+  std::string message;   ///< what happened, one line
+};
+
+/// What a batch of trials found.
+struct TrialsReport {
+  int trials = 0;
+  int successes = 0;
+  std::vector<TrialFailure> failures;  ///< in trial order
+};
+
+/// Runs `trials` replays of a solved plan, trial k perturbed by SampleNoise(noise,
+/// seed, k). `progress(done, trials)` is called after each trial when given. Throws
+/// InputError for a plan that is not solved.
+TrialsReport RunTrials(const Plan& plan, int trials, const NoiseModel& noise, std::uint64_t seed,
+                       const SimulationSettings& settings = {},
+                       const std::function<void(int, int)>& progress = nullptr);
+
+/// The report as one JSON object: {"trials", "successes", "failures": [{"trial",
+/// "reason", "t", "message"}]}.
+std::string TrialsJson(const TrialsReport& report);
+
+}  // namespace tippick

@@ -1,0 +1,178 @@
+// Monte-Carlo trials of a plan in the physics replay (monte_carlo.h).
+
+#include "tippick/simulation/monte_carlo.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "tippick/errors.h"
+
+namespace tippick {
+namespace {
+
+// SplitMix64: one well-mixed 64-bit value per call; the whole stream of trial k is
+// fixed by (seed, k), independent of the other trials.
+class TrialRandom {
+ public:
+  TrialRandom(std::uint64_t seed, int trial)
+      : state_(seed ^ (0x9E3779B97F4A7C15ULL * (static_cast<std::uint64_t>(trial) + 1))) {}
+
+  // Uniform in [-1, 1).
+  double Symmetric() { return 2.0 * static_cast<double>(Next() >> 11) * 0x1.0p-53 - 1.0; }
+
+ private:
+  std::uint64_t Next() {
+    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ULL);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return z ^ (z >> 31);
+  }
+  std::uint64_t state_;
+};
+
+struct Field {
+  const char* name;
+  double NoiseModel::*value;
+  bool relative;  // a fraction, < 1
+};
+constexpr Field kFields[] = {
+    {"com", &NoiseModel::com, false},           {"mass", &NoiseModel::mass, true},
+    {"mu_ground", &NoiseModel::mu_ground, true}, {"mu_finger", &NoiseModel::mu_finger, true},
+    {"finger", &NoiseModel::finger, false},     {"torque", &NoiseModel::torque, true},
+};
+
+std::string Trim(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t");
+  if (a == std::string::npos) return "";
+  return s.substr(a, s.find_last_not_of(" \t") - a + 1);
+}
+
+}  // namespace
+
+bool NoiseModel::IsNone() const {
+  for (const Field& f : kFields) {
+    if (this->*f.value != 0.0) return false;
+  }
+  return true;
+}
+
+NoiseModel PaperNoise() {
+  NoiseModel n;
+  n.com = 0.003;
+  n.mass = 0.1;
+  n.mu_ground = 0.2;
+  n.mu_finger = 0.2;
+  n.finger = 0.001;
+  n.torque = 0.2;
+  return n;
+}
+
+NoiseModel ParseNoiseSpec(const std::string& spec) {
+  if (Trim(spec).empty()) ThrowInvalidData("--noise: empty noise spec (none, paper, or NAME=VALUE,...)");
+  std::vector<std::string> items;
+  for (std::size_t begin = 0;;) {
+    const std::size_t end = spec.find(',', begin);
+    items.push_back(Trim(spec.substr(begin, end == std::string::npos ? std::string::npos : end - begin)));
+    if (end == std::string::npos) break;
+    begin = end + 1;
+  }
+  NoiseModel out;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const std::string& item = items[i];
+    if (i == 0 && (item == "none" || item == "paper")) {  // a base model, then overrides
+      if (item == "paper") out = PaperNoise();
+      continue;
+    }
+    const std::size_t eq = item.find('=');
+    if (eq == std::string::npos) {
+      ThrowInvalidData("--noise: '" + item + "' is not NAME=VALUE (names: com, mass, mu_ground, mu_finger, finger, torque)");
+    }
+    const std::string name = Trim(item.substr(0, eq)), text = Trim(item.substr(eq + 1));
+    const Field* field = nullptr;
+    for (const Field& f : kFields) {
+      if (name == f.name) field = &f;
+    }
+    if (!field) {
+      ThrowInvalidData("--noise: unknown name '" + name + "' (com, mass, mu_ground, mu_finger, finger, torque)");
+    }
+    char* stop = nullptr;
+    const double value = std::strtod(text.c_str(), &stop);
+    if (text.empty() || *stop != '\0' || !std::isfinite(value)) {
+      ThrowInvalidData("--noise: " + name + " = '" + text + "' is not a number");
+    }
+    if (value < 0) ThrowInvalidData("--noise: " + name + " must be >= 0");
+    if (field->relative && value >= 1) ThrowInvalidData("--noise: " + name + " is a fraction and must be < 1");
+    out.*field->value = value;
+  }
+  return out;
+}
+
+std::string NoiseSpec(const NoiseModel& noise) {
+  if (noise.IsNone()) return "none";
+  std::string out;
+  for (const Field& f : kFields) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%s%s=%.9g", out.empty() ? "" : ",", f.name, noise.*f.value);
+    out += buffer;
+  }
+  return out;
+}
+
+Vec2 PlacementTangent(const Plan& plan) {
+  if (!plan.waypoints.empty()) {
+    for (const PlanContact& c : plan.waypoints.front().contacts) {
+      if (c.with == "finger1") return Vec2(c.normal.y(), -c.normal.x()).normalized();
+    }
+  }
+  return Vec2(1.0, 0.0);
+}
+
+PhysicalPerturbation SampleNoise(const NoiseModel& noise, std::uint64_t seed, int trial, const Vec2& tangent) {
+  PhysicalPerturbation p;
+  if (noise.IsNone()) return p;
+  TrialRandom r(seed, trial);
+  // Always draw every value, in a fixed order, so one field's value does not
+  // depend on whether another is zero.
+  const double com_x = r.Symmetric(), com_y = r.Symmetric(), mass = r.Symmetric(), mu_g = r.Symmetric(),
+               mu_f = r.Symmetric(), placement = r.Symmetric();
+  p.com_offset = noise.com * Vec2(com_x, com_y);
+  p.mass_scale = 1.0 + noise.mass * mass;
+  p.mu_ground_scale = 1.0 + noise.mu_ground * mu_g;
+  p.mu_finger_scale = 1.0 + noise.mu_finger * mu_f;
+  p.finger_offset = noise.finger * placement * tangent;
+  return p;
+}
+
+TrialsReport RunTrials(const Plan& plan, int trials, const NoiseModel& noise, std::uint64_t seed,
+                       const SimulationSettings& settings, const std::function<void(int, int)>& progress) {
+  if (trials < 1) ThrowInvalidData("the number of trials must be >= 1");
+  TrialsReport report;
+  report.trials = trials;
+  const Vec2 tangent = PlacementTangent(plan);
+  for (int k = 0; k < trials; ++k) {
+    const SimulationResult result = SimulatePlan(plan, settings, SampleNoise(noise, seed, k, tangent));
+    if (result.success) {
+      ++report.successes;
+    } else {
+      report.failures.push_back(TrialFailure{k, result.reason, result.failure_time, result.message});
+    }
+    if (progress) progress(k + 1, trials);
+  }
+  return report;
+}
+
+std::string TrialsJson(const TrialsReport& report) {
+  nlohmann::ordered_json failures = nlohmann::ordered_json::array();
+  for (const TrialFailure& f : report.failures) {
+    failures.push_back({{"trial", f.trial}, {"reason", FailureReasonName(f.reason)}, {"t", f.t}, {"message", f.message}});
+  }
+  const nlohmann::ordered_json out{
+      {"trials", report.trials}, {"successes", report.successes}, {"failures", failures}};
+  return out.dump();
+}
+
+}  // namespace tippick

@@ -1,0 +1,146 @@
+#include "tippick/simulation/monte_carlo.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <catch2/catch.hpp>
+
+#include "tippick/errors.h"
+#include "tippick/io/simulation_report.h"
+
+namespace tippick {
+namespace {
+
+TEST_CASE("noise specs: none, paper, overrides, and clear errors", "[simulation][noise]") {
+  CHECK(ParseNoiseSpec("none").IsNone());
+  const NoiseModel paper = ParseNoiseSpec("paper");
+  CHECK(paper.com == 0.003);
+  CHECK(paper.mu_ground == 0.2);
+  CHECK(paper.torque == 0.2);  // the paper's +/-20 % torque estimate
+  const NoiseModel mixed = ParseNoiseSpec("paper, com=0.005,mu_finger=0");
+  CHECK(mixed.com == 0.005);
+  CHECK(mixed.mu_finger == 0.0);
+  CHECK(mixed.mass == paper.mass);
+  const NoiseModel only = ParseNoiseSpec("mu_ground=0.3");
+  CHECK(only.mu_ground == 0.3);
+  CHECK(only.com == 0.0);
+  // NoiseSpec reads back to the same model.
+  for (const NoiseModel& n : {paper, mixed, only, NoiseModel{}}) {
+    const NoiseModel back = ParseNoiseSpec(NoiseSpec(n));
+    CHECK(NoiseSpec(back) == NoiseSpec(n));
+    CHECK(back.com == n.com);
+    CHECK(back.mu_ground == n.mu_ground);
+  }
+  for (const char* bad : {"", "loud", "com", "com=x", "com=-1", "mass=1", "mu_ground=1.5", "paper,wind=2", "com=inf",
+                          "none,none"}) {
+    INFO(bad);
+    CHECK_THROWS_AS(ParseNoiseSpec(bad), InputError);
+  }
+}
+
+TEST_CASE("noise samples: inside the model's bounds, a function of (seed, trial) only", "[simulation][noise]") {
+  const NoiseModel noise = PaperNoise();
+  double mean_mu = 0.0, lo = INFINITY, hi = -INFINITY;
+  constexpr int kTrials = 2000;
+  for (int k = 0; k < kTrials; ++k) {
+    const PhysicalPerturbation p = SampleNoise(noise, 7, k);
+    CHECK(std::abs(p.com_offset.x()) <= noise.com);
+    CHECK(std::abs(p.com_offset.y()) <= noise.com);
+    CHECK(std::abs(p.mass_scale - 1) <= noise.mass);
+    CHECK(std::abs(p.mu_ground_scale - 1) <= noise.mu_ground);
+    CHECK(std::abs(p.mu_finger_scale - 1) <= noise.mu_finger);
+    CHECK(p.finger_offset.norm() <= noise.finger);
+    CHECK(p.finger_offset.y() == 0.0);  // along the default tangent, +x
+    mean_mu += p.mu_ground_scale / kTrials;
+    lo = std::min(lo, p.mu_ground_scale);
+    hi = std::max(hi, p.mu_ground_scale);
+  }
+  // Uniform on [0.8, 1.2]: mean 1 (standard error 0.115 / sqrt(2000) = 0.0026), and
+  // the samples come close to both ends.
+  CHECK(mean_mu == Approx(1.0).margin(0.01));
+  CHECK(lo < 0.81);
+  CHECK(hi > 1.19);
+  // Same (seed, trial), same sample, whatever was drawn before; another seed differs.
+  const PhysicalPerturbation a = SampleNoise(noise, 7, 42), b = SampleNoise(noise, 7, 42), c = SampleNoise(noise, 8, 42);
+  CHECK(a.com_offset == b.com_offset);
+  CHECK(a.mu_ground_scale == b.mu_ground_scale);
+  CHECK(a.mu_ground_scale != c.mu_ground_scale);
+  // No noise: no perturbation at all.
+  const PhysicalPerturbation none = SampleNoise(NoiseModel{}, 7, 3);
+  CHECK(none.com_offset.isZero());
+  CHECK(none.mass_scale == 1.0);
+  CHECK(none.finger_offset.isZero());
+}
+
+TEST_CASE("the paper's Table I as bundled: 34 rows, read strictly", "[simulation][report]") {
+  const std::vector<PaperRow> rows = ReadPaperTable(TIPPICK_TEST_DATA_DIR "/../../data/benchmarks/table1_paper.csv");
+  REQUIRE(rows.size() == 34);
+  CHECK(rows.front().object == "Cylinder");
+  CHECK(rows.front().trials == 5);
+  int placing = 0, placing_successes = 0;
+  for (const PaperRow& r : rows) {
+    if (r.task == "placing") {
+      placing += r.trials;
+      placing_successes += r.successes;
+    }
+  }
+  // The paper's text: placing 20 of 30 (67 %).
+  CHECK(placing == 30);
+  CHECK(placing_successes == 20);
+
+  auto write = [&](const char* name, const char* text) {
+    const std::string path = "/tmp/tippick_paper_" + std::string(name) + ".csv";
+    std::ofstream(path) << text;
+    return path;
+  };
+  const char* header = "object_id,object,mass_g,task,platform,surface,trials,successes\n";
+  CHECK_THROWS_AS(ReadPaperTable(write("header", "id,object\n1,x\n")), InputError);
+  CHECK_THROWS_AS(ReadPaperTable(write("columns", (std::string(header) + "1,x,3,picking\n").c_str())), InputError);
+  CHECK_THROWS_AS(ReadPaperTable(write("count", (std::string(header) + "1,x,3,picking,DD arm,rubber,5,six\n").c_str())),
+                  InputError);
+  CHECK_THROWS_AS(ReadPaperTable(write("more", (std::string(header) + "1,x,3,picking,DD arm,rubber,5,6\n").c_str())),
+                  InputError);
+  CHECK_THROWS_AS(ReadPaperTable("/no/such/table.csv"), InputError);
+}
+
+TEST_CASE("suite reports: totals, CSV, Markdown and SVG agree with the rows", "[simulation][report]") {
+  PaperRow paper;
+  paper.platform = "DD arm";
+  paper.trials = 5;
+  paper.successes = 4;
+  std::vector<SimulationRow> rows(3);
+  rows[0] = SimulationRow{"a_pick", "pick", "rubber", paper, "solved", 10, 9, {{"slid_at_pivot", 1}}};
+  rows[1] = SimulationRow{"b_place", "place", "mdf", std::nullopt, "solved", 10, 10, {}};
+  rows[2] = SimulationRow{"c_pick", "pick", "carpet", paper, "infeasible: no antipodal pair, at all", 0, 0, {}};
+  const SimulationTotals t = TotalsOf(rows);
+  CHECK(t.pick_trials == 10);
+  CHECK(t.pick_successes == 9);
+  CHECK(t.place_trials == 10);
+  CHECK(t.paper_pick_trials == 10);
+  CHECK(t.paper_pick_successes == 8);
+
+  const std::string csv = SimulationCsv(rows);
+  std::istringstream lines(csv);
+  std::string line;
+  int count = 0;
+  while (std::getline(lines, line)) {
+    ++count;
+    CHECK(std::count(line.begin(), line.end(), ',') == 11);  // the plan's comma is escaped
+  }
+  CHECK(count == 4);
+  CHECK(csv.find("a_pick,pick,rubber,DD arm,5,4,80.0,solved,10,9,90.0,slid_at_pivot:1") != std::string::npos);
+
+  const std::string md = SimulationMarkdown(rows, "t", "settings");
+  CHECK(md.find("| picking | 90.0 % (9/10) | 80.0 % (8/10) |") != std::string::npos);
+  CHECK(md.find("| placing | 100.0 % (10/10) | - |") != std::string::npos);
+
+  const std::string svg = SimulationSvg(rows, "t & <u>");
+  CHECK(svg.find("t &amp; &lt;u&gt;") != std::string::npos);
+  CHECK(svg.find("no plan") != std::string::npos);
+  CHECK(svg.rfind("</svg>") != std::string::npos);
+}
+
+}  // namespace
+}  // namespace tippick
