@@ -192,7 +192,7 @@ int RunSuite(const SimulateOptions& o, const NoiseModel& noise, int trials) {
 }
 
 int RunSimulate(const SimulateOptions& o) {
-  if (o.plan.empty() == o.suite.empty()) throw CLI::ValidationError("PLAN", "give a plan file or --suite SUITE, not both");
+  if (o.plan.empty() == o.suite.empty()) throw CLI::ValidationError("PLAN", "give either a plan file or --suite SUITE");
   if (o.trials && *o.trials < 1) throw CLI::ValidationError("--trials", "must be >= 1");
   if (!(o.time_scale >= 1.0 && o.time_scale <= 100.0)) throw CLI::ValidationError("--time-scale", "must be in [1, 100]");
   const std::vector<std::string>& names = OmplPlannerNames();
