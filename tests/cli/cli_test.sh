@@ -118,6 +118,28 @@ expect 66 "no/such/arm.yaml" -- plan "$CYL" --delta 0.0505 --planner ompl:RRT --
 printf 'name: bad\nlink_a: -1\n' > "$tmp/bad_arm.yaml"
 expect 65 "link_a" -- plan "$CYL" --delta 0.0505 --planner ompl:RRT --arm "$tmp/bad_arm.yaml"
 
+# simulate: a noise-free replay of a verified plan succeeds, with the JSON contract;
+# bad noise specs and options are errors; a suite writes its three reports.
+expect 0 "" -- plan "$BC" --delta 0.059 -o "$tmp/sim_plan.json"
+expect 0 "" -- simulate "$tmp/sim_plan.json" --noise none --json
+python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["trials"] == 1 and d["successes"] == 1 and d["failures"] == [], d' "$tmp/out" \
+  || { echo "FAIL: simulate --json output"; failures=$((failures + 1)); }
+expect 65 "wind" -- simulate "$tmp/sim_plan.json" --noise wind=3
+expect 65 "mass" -- simulate "$tmp/sim_plan.json" --noise mass=1.5
+expect 64 "trials" -- simulate "$tmp/sim_plan.json" --trials 0
+expect 64 "suite" -- simulate
+expect 66 "" -- simulate no/such/plan.json
+expect 65 "status" -- simulate "$tmp/none.json"
+printf 'name: one\nplanners: [analytic]\ncases: [{object: %s/data/objects/beverage_container.yaml, delta: 0.059, surface: rubber}]\n' "$SRC" > "$tmp/one.yaml"
+expect 0 "" -- simulate --suite "$tmp/one.yaml" --noise none -o "$tmp/sim_suite"
+for f in one_simulation.csv one_simulation.md one_simulation.svg; do
+  [ -s "$tmp/sim_suite/$f" ] || { echo "FAIL: simulate --suite did not write $f"; failures=$((failures + 1)); }
+done
+python3 -c 'import sys, xml.etree.ElementTree as E; E.parse(sys.argv[1])' "$tmp/sim_suite/one_simulation.svg" \
+  || { echo "FAIL: the suite SVG is not well-formed"; failures=$((failures + 1)); }
+grep -q '^beverage_container,pick,rubber,,,,,solved,1,1,100.0,$' "$tmp/sim_suite/one_simulation.csv" \
+  || { echo "FAIL: suite CSV row"; cat "$tmp/sim_suite/one_simulation.csv"; failures=$((failures + 1)); }
+
 # Bad inputs: tests/cli/bad_inputs.txt lists FILE CODE KEYWORD per line.
 while read -r file code keyword; do
   # keywords may contain spaces: everything after the exit code
