@@ -616,6 +616,30 @@ std::vector<std::pair<Finger, Finger>> GraspVariants(const Polygon& poly, const 
   return out;
 }
 
+// Between the two directions: squeeze-free first, then the lift deeper in the friction
+// cone, then the antipodal pair's margin, then fewer regrasps.
+bool Preferred(const Attempt& a, const Attempt& b) {
+  if (a.criteria.squeeze_free != b.criteria.squeeze_free) return a.criteria.squeeze_free;
+  if (std::abs(a.criteria.lift_tilt - b.criteria.lift_tilt) > 1e-12) {
+    return a.criteria.lift_tilt < b.criteria.lift_tilt;
+  }
+  if (std::abs(a.antipodal_margin - b.antipodal_margin) > 1e-12) return a.antipodal_margin > b.antipodal_margin;
+  return a.regrasps < b.regrasps;
+}
+
+// Could a run with these criteria from a pair of this margin give an attempt that is
+// Preferred over `best`? Preferred looks at the criteria, then the margin, and only
+// then at the regrasps, fewer being better; so the answer is Preferred for the same
+// criteria and margin with no regrasps at all. When it is no, every attempt of the
+// run loses to `best` whatever the run does.
+bool CouldBePreferred(const Criteria& criteria, double margin, const Attempt& best) {
+  Attempt fewest_regrasps;
+  fewest_regrasps.criteria = criteria;
+  fewest_regrasps.antipodal_margin = margin;
+  fewest_regrasps.regrasps = 0;
+  return Preferred(fewest_regrasps, best);
+}
+
 // Runs the CCW procedure on one (possibly mirrored) object; the first success in
 // antipodal-margin order, or the reasons of the failures.
 // `accept` judges a finished run (in the real, unmirrored world: verification and
@@ -624,8 +648,18 @@ using AcceptFn = std::function<std::optional<std::string>(Attempt&)>;
 
 // `pairs` is FindAntipodalPairs(setup.polygon, setup.delta, setup.mu_finger), found
 // once per polygon by the caller.
+//
+// `to_beat`, when given, is the plan the other direction found from the same start;
+// the caller keeps an attempt of this direction only if it is Preferred over that
+// plan, and then uses neither this direction's failure reasons nor a losing attempt.
+// So a run that cannot give a Preferred attempt (CouldBePreferred) is skipped: were
+// it the first to succeed, its attempt would be dropped, and so would the attempt of
+// any later run, the first success ending the search. The search then finds the same
+// first Preferred attempt, or none, as without skipping; only `reason` differs, and it
+// goes unused.
 std::optional<Attempt> RunDirection(const Setup& setup, const std::vector<AntipodalPair>& pairs, int rest_i,
-                                    int rest_j, double start_x, const AcceptFn& accept, std::string* reason) {
+                                    int rest_j, double start_x, const AcceptFn& accept, const Attempt* to_beat,
+                                    std::string* reason) {
   const Vec3 start = RestingPose(setup.polygon, setup.com_B, rest_i, rest_j, start_x);
   if (pairs.empty()) {
     *reason = "no antipodal contact pair at delta = " + Num(setup.delta) + " m with finger friction " +
@@ -648,6 +682,7 @@ std::optional<Attempt> RunDirection(const Setup& setup, const std::vector<Antipo
     for (std::size_t rank = 0; rank < pairs.size(); ++rank) {
       if (!full_pass && rank >= kPairsForExtras) break;
       const AntipodalPair& pair = pairs[rank];
+      if (to_beat != nullptr && !CouldBePreferred(criteria, pair.margin, *to_beat)) continue;
       std::vector<std::pair<Finger, Finger>> grasps = GraspVariants(setup.polygon, pair);
       if (rank >= kPairsForExtras) grasps.resize(1);
       for (const std::pair<Finger, Finger>& grasp : grasps) {
@@ -678,17 +713,6 @@ std::optional<Attempt> RunDirection(const Setup& setup, const std::vector<Antipo
   }
   *reason = first_reason;
   return std::nullopt;
-}
-
-// Between the two directions: squeeze-free first, then the lift deeper in the friction
-// cone, then the antipodal pair's margin, then fewer regrasps.
-bool Preferred(const Attempt& a, const Attempt& b) {
-  if (a.criteria.squeeze_free != b.criteria.squeeze_free) return a.criteria.squeeze_free;
-  if (std::abs(a.criteria.lift_tilt - b.criteria.lift_tilt) > 1e-12) {
-    return a.criteria.lift_tilt < b.criteria.lift_tilt;
-  }
-  if (std::abs(a.antipodal_margin - b.antipodal_margin) > 1e-12) return a.antipodal_margin > b.antipodal_margin;
-  return a.regrasps < b.regrasps;
 }
 
 
@@ -794,7 +818,8 @@ Plan PlanAnalytic(const PlanningProblem& problem, const AnalyticPlannerOptions& 
       };
       std::string reason;
       const std::optional<Attempt> attempt =
-          RunDirection(setup, direction_pairs, rest_i, rest_j, cw ? -start_x : start_x, accept, &reason);
+          RunDirection(setup, direction_pairs, rest_i, rest_j, cw ? -start_x : start_x, accept,
+                       best ? &*best : nullptr, &reason);
       if (!attempt) {
         rest_reasons += std::string(rest_reasons.empty() ? "" : "; ") + (cw ? "cw: " : "ccw: ") + reason;
         continue;
