@@ -40,6 +40,10 @@ void CheckSettings(const SimulationSettings& s) {
       !(s.thickness > 0) || !(s.servo_kp > 0) || !(s.servo_kv >= 0))
     ThrowInvalidData("simulation settings: timestep, time constants, masses and thickness must be "
                      "positive, impratio >= 1");
+  if (!(s.mount_stiffness > 0) || !(s.mount_dampratio >= 0) || !(s.spacing_stiffness >= 0) ||
+      !(s.mount_mass > 0))
+    ThrowInvalidData("simulation settings: mount stiffness and mass must be positive, damping ratio "
+                     "and spacing stiffness non-negative");
 }
 
 }  // namespace
@@ -147,7 +151,9 @@ std::string BuildMjcf(const SceneSpec& spec, const SimulationSettings& settings,
       << "\" contype=\"0\" conaffinity=\"0\"/>\n";
   x << "    </body>\n";
   const bool kinematic = settings.finger_drive == FingerDrive::kKinematic;
-  const double mf = kinematic ? settings.kinematic_finger_mass : settings.finger_mass;
+  const double mf = kinematic ? settings.kinematic_finger_mass
+                   : settings.finger_drive == FingerDrive::kCompliant ? settings.mount_mass
+                                                                      : settings.finger_mass;
   const double r = spec.finger_radius;
   const double finger_inertia = mf * r * r / 2 + mf * settings.thickness * settings.thickness / 3;
   for (std::size_t i = 0; i < spec.fingers.size(); ++i) {

@@ -280,7 +280,9 @@ SimulationResult SimulatePlan(const Plan& plan, const SimulationSettings& settin
     result.max_pivot_slip = std::max(result.max_pivot_slip, pivot_slip);
 
     // Drift of the object in the gripper frame while the fingers alone hold it.
-    const bool now_held = place ? (track.Held() && t < plan_end) : (track.Held() || t >= plan_end);
+    // (Not while settling: a place that starts held first loads the compliant fingers.)
+    const bool now_held = t >= plan_start &&
+                          (place ? (track.Held() && t < plan_end) : (track.Held() || t >= plan_end));
     if (now_held) {
       const Pose2 g_act = GripperFrame(scene.FingerPosition(0), scene.FingerPosition(1));
       const Pose2 g_plan = GripperFrame(track.Centre(0), track.Centre(1));

@@ -3,6 +3,7 @@
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <mutex>
 #include <stdexcept>
@@ -64,6 +65,9 @@ struct PhysicsScene::Impl {
   std::array<int, 2> mocap{-1, -1};
   std::array<int, 2> actuator{-1, -1};  // x; y is the next one
   bool kinematic = false;
+  bool compliant = false;
+  double mount_k = 0, mount_c = 0;        // per finger, N/m and N s/m
+  double coupling_k = 0, coupling_c = 0;  // on the relative displacement
   std::array<Vec2, 2> target{Vec2::Zero(), Vec2::Zero()};
   std::array<Vec2, 2> target_velocity{Vec2::Zero(), Vec2::Zero()};
   std::array<Vec2, 2> finger_start{Vec2::Zero(), Vec2::Zero()};
@@ -103,7 +107,20 @@ PhysicsScene::PhysicsScene(const SceneSpec& spec, const SimulationSettings& sett
   s.nfingers = static_cast<int>(spec.fingers.size());
   s.gravity = spec.gravity;
   s.kinematic = settings.finger_drive == FingerDrive::kKinematic;
-  s.finger_mass = s.kinematic ? settings.kinematic_finger_mass : settings.finger_mass;
+  s.compliant = settings.finger_drive == FingerDrive::kCompliant;
+  s.finger_mass = s.kinematic ? settings.kinematic_finger_mass
+                              : s.compliant ? settings.mount_mass : settings.finger_mass;
+  if (s.compliant) {
+    // Each finger on a spring-damper to its target (the arm: translation and rotation of
+    // the gripper), plus a spring on the fingers' distance (the gripper's structure):
+    // a change s of that distance meets mount_k / 2 + coupling_k = spacing_stiffness.
+    // Each mode is damped at mount_dampratio with the finger's mass.
+    s.mount_k = settings.mount_stiffness;
+    s.mount_c = 2 * settings.mount_dampratio * std::sqrt(s.mount_k * s.finger_mass);
+    s.coupling_k = std::max(0.0, settings.spacing_stiffness - s.mount_k / 2);
+    const double relative_k = s.mount_k + 2 * s.coupling_k;
+    s.coupling_c = (2 * settings.mount_dampratio * std::sqrt(relative_k * s.finger_mass) - s.mount_c) / 2;
+  }
   for (int i = 0; i < s.nfingers; ++i) {
     const std::string name = "finger" + std::to_string(i);
     s.finger_body[i] = Id(s.m, mjOBJ_BODY, name);
@@ -112,7 +129,7 @@ PhysicsScene::PhysicsScene(const SceneSpec& spec, const SimulationSettings& sett
     s.finger_dof_y[i] = s.m->jnt_dofadr[Id(s.m, mjOBJ_JOINT, name + "_y")];
     s.finger_start[i] = spec.fingers[i];
     s.target[i] = spec.fingers[i];
-    if (s.kinematic) continue;
+    if (s.kinematic || s.compliant) continue;
     if (settings.finger_drive == FingerDrive::kMocapWeld)
       s.mocap[i] = s.m->body_mocapid[Id(s.m, mjOBJ_BODY, "target" + std::to_string(i))];
     else
@@ -133,7 +150,7 @@ void PhysicsScene::SetFingerTarget(int i, const Vec2& p_W, const Vec2& v_W) {
   if (i < 0 || i >= s.nfingers) throw std::out_of_range("simulation: no finger " + std::to_string(i));
   s.target[i] = p_W;
   s.target_velocity[i] = v_W;
-  if (s.kinematic) return;
+  if (s.kinematic || s.compliant) return;
   if (s.mocap[i] >= 0) {
     s.d->mocap_pos[3 * s.mocap[i] + 0] = p_W.x();
     s.d->mocap_pos[3 * s.mocap[i] + 2] = p_W.y();
@@ -159,6 +176,31 @@ void PhysicsScene::Step() {
     const mjtNum torque[3] = {0, 0, 0};
     const mjtNum point[3] = {p_W.x(), 0, p_W.y()};
     mj_applyFT(s.m, s.d, force, torque, point, s.object_body, s.d->qfrc_applied);
+  }
+  // Compliant mount: each finger pulled to its target by a spring-damper (the damper
+  // acts on the velocity error, so a finger moving with its path has no lag), plus an
+  // optional spring on the two fingers' relative displacement.
+  std::array<Vec2, 2> error{Vec2::Zero(), Vec2::Zero()}, rate{Vec2::Zero(), Vec2::Zero()};
+  if (s.compliant) {
+    for (int i = 0; i < s.nfingers; ++i) {
+      const Vec2 q(s.d->qpos[s.m->jnt_qposadr[s.m->dof_jntid[s.finger_dof_x[i]]]],
+                   s.d->qpos[s.m->jnt_qposadr[s.m->dof_jntid[s.finger_dof_y[i]]]]);
+      const Vec2 v(s.d->qvel[s.finger_dof_x[i]], s.d->qvel[s.finger_dof_y[i]]);
+      error[i] = s.target[i] - (s.finger_start[i] + q);
+      rate[i] = s.target_velocity[i] - v;
+    }
+    // The spacing spring acts along the line between the two targets.
+    Vec2 u = s.nfingers == 2 ? Vec2(s.target[1] - s.target[0]) : Vec2::Zero();
+    if (u.norm() > 1e-9) u.normalize(); else u.setZero();
+    for (int i = 0; i < s.nfingers; ++i) {
+      Vec2 f = s.mount_k * error[i] + s.mount_c * rate[i];
+      if (s.nfingers == 2 && s.coupling_k > 0) {
+        const int j = 1 - i;
+        f += (s.coupling_k * (error[i] - error[j]).dot(u) + s.coupling_c * (rate[i] - rate[j]).dot(u)) * u;
+      }
+      s.d->qfrc_applied[s.finger_dof_x[i]] += f.x();
+      s.d->qfrc_applied[s.finger_dof_y[i]] += f.y();
+    }
   }
   // The fingers' own weight is carried by the arm, not by their drive.
   for (int i = 0; i < s.nfingers; ++i) {

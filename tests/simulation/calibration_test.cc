@@ -207,14 +207,29 @@ TEST_CASE("an object held in a verified two-finger equilibrium grasp does not sl
           "[simulation][calibration]") {
   const HeldGrasp grasp = ContainerGrasp(1.0);
   PhysicsScene scene(grasp.spec, SimulationSettings{});
-  scene.Advance(0.5);  // the soft contacts take up the load
-  const Vec3 loaded = scene.ObjectPose();
+  // The object's pose in the frame of the fingers as they are (finger 1 at the origin,
+  // x towards finger 2): the compliant mount lets the whole grasp sag under the load
+  // (docs/simulation.md), which is not a slip.
+  auto in_fingers = [&](const Vec3& world) {
+    const Vec2 c1 = scene.FingerPosition(0), d = scene.FingerPosition(1) - c1;
+    const double phi = std::atan2(d.y(), d.x());
+    return Vec3(Vec2(Rotate(-phi, world.head<2>() - c1)).x(), Vec2(Rotate(-phi, world.head<2>() - c1)).y(),
+                world.z() - phi);
+  };
+  const Vec3 start = in_fingers(grasp.spec.object.pose);
+  scene.Advance(0.5);  // the soft contacts and the mount take up the load
+  const Vec3 loaded = in_fingers(scene.ObjectPose());
+  const double sag = Drift(grasp.plan.polygon, scene.ObjectPose(), grasp.spec.object.pose);
   scene.Advance(5.0);
-  const double settle = Drift(grasp.plan.polygon, loaded, grasp.spec.object.pose);
-  const double creep = Drift(grasp.plan.polygon, scene.ObjectPose(), loaded);
-  std::printf("held grasp: settles %.3g m into the fingers, then creeps %.3g m in 5 s\n", settle,
-              creep);
-  CHECK(settle < 1e-3);
+  const double settle = Drift(grasp.plan.polygon, loaded, start);
+  const double creep = Drift(grasp.plan.polygon, in_fingers(scene.ObjectPose()), loaded);
+  std::printf("held grasp: the grasp sags %.3g m, the object settles %.3g m into the fingers, then "
+              "creeps %.3g m in 5 s\n", sag, settle, creep);
+  // This grasp holds a cantilever: the CoM 60 mm beyond fingers stacked 5 mm apart needs
+  // ~40 N between them, which opens the 1e5 N/m gripper by 0.4 mm and turns the object
+  // 2.7 mm (hull vertices) into its seat; kinematic (rigid) fingers: 0.41 mm, then 1 mm
+  // of creep. The replay's slip limit is 3 mm.
+  CHECK(settle < 3e-3);
   CHECK(creep < 2e-3);
   const ContactReport contacts = scene.Contacts();
   CHECK(contacts.finger_contacts[0] > 0);

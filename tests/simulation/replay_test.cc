@@ -7,6 +7,7 @@
 
 #include "tippick/io/object_file.h"
 #include "tippick/planning/analytic_planner.h"
+#include "tippick/simulation/monte_carlo.h"
 #include "tippick/simulation/physics.h"
 
 namespace tippick {
@@ -47,6 +48,8 @@ TEST_CASE("noise-free verified picks and places of bundled objects succeed", "[s
                        Case{"beverage_container", 0.059, "rubber", "place"},
                        Case{"oil_can", 0.0605, "rubber", "pick"},
                        Case{"bottle_brush", 0.050, "rubber", "pick"},
+                       Case{"metal_bar", 0.0255, "rubber", "pick"},  // parallel faces, zero clearance
+                       Case{"wool_spool", 0.056, "rubber", "pick"},
                        Case{"potato_chip_carton", 0.0605, "mdf", "place"}}) {
     INFO(c.object << " " << c.task << " on " << c.surface);
     const Plan plan = BundledPlan(c.object, c.delta, c.surface, c.task);
@@ -57,6 +60,30 @@ TEST_CASE("noise-free verified picks and places of bundled objects succeed", "[s
     if (std::string(c.task) == "pick") CHECK(r.final_height >= 0.005);
     CHECK(r.sim_time > plan.waypoints.back().t);
   }
+}
+
+TEST_CASE("the compliant mount absorbs a 0.2 mm placement error that jams rigid fingers",
+          "[simulation]") {
+  // +0.2 mm along the container's tapered side (towards its wide end): the rigid kinematic
+  // fingers meet 19 um of interference, squeeze ~17 N and lift the pivot off the ground.
+  const Plan plan = Container();
+  PhysicalPerturbation low;
+  low.finger_offset = 0.0002 * PlacementTangent(plan);
+  RequireSuccess(SimulatePlan(plan, SimulationSettings{}, low));
+  SimulationSettings rigid;
+  rigid.finger_drive = FingerDrive::kKinematic;
+  const SimulationResult r = SimulatePlan(plan, rigid, low);
+  CHECK_FALSE(r.success);
+  CHECK(r.reason == FailureReason::kSlidAtPivot);
+}
+
+TEST_CASE("a paper-noise batch of the container pick succeeds in most trials", "[simulation]") {
+  // Seeded: trials 0, 2 and 3 place the fingers 0.54-0.89 mm towards the wide end of the
+  // taper (50-80 um of interference against the gripper's 1e5 N/m structure) and fail.
+  const TrialsReport report = RunTrials(Container(), 10, PaperNoise(), 1);
+  INFO(TrialsJson(report));
+  CHECK(report.trials == 10);
+  CHECK(report.successes >= 6);
 }
 
 TEST_CASE("fingers that miss the object fail as fingers_missed", "[simulation]") {

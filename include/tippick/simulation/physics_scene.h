@@ -20,6 +20,8 @@ enum class FingerDrive {
   kKinematic,      ///< finger bodies (heavy) whose position and velocity are set to the target every step
   kMocapWeld,      ///< a dynamic finger body tied to a kinematic mocap target by a connect constraint
   kPositionServo,  ///< slide joints with stiff position actuators (kp, kv)
+  kCompliant,      ///< a light dynamic finger body on a spring-damper to its target position and
+                   ///< velocity (a real arm's compliant end-effector; mount_* settings)
 };
 
 /// Solver, contact and model settings. The defaults are the calibrated ones
@@ -34,12 +36,17 @@ struct SimulationSettings {
   double contact_timeconst = 0.002;    ///< solref[0] of every contact, s (>= 2 timesteps)
   double contact_dampratio = 1.0;      ///< solref[1]
   std::array<double, 5> contact_solimp{0.995, 0.9995, 0.0005, 0.5, 2.0};  ///< solimp of every contact
-  FingerDrive finger_drive = FingerDrive::kKinematic;  ///< how fingers follow their targets
+  FingerDrive finger_drive = FingerDrive::kCompliant;  ///< how fingers follow their targets
+  double mount_stiffness = 3000.0;     ///< kCompliant: N/m, each finger to its target, in the plane
+  double mount_dampratio = 1.0;        ///< kCompliant: damping ratio of that spring with finger_mass
+  double spacing_stiffness = 1.0e5;    ///< kCompliant: N/m, force between the fingers per unit change of
+                                       ///< their distance (the gripper's own structure; >= mount_stiffness / 2)
+  double mount_mass = 0.1;             ///< kCompliant: kg, each finger body (weight compensated)
   double drive_timeconst = 0.001;      ///< solref[0] of the mocap connect constraint, s
   std::array<double, 5> drive_solimp{0.999, 0.9999, 0.001, 0.5, 2.0};  ///< its solimp
   double servo_kp = 2.0e4;             ///< position servo stiffness, N/m
   double servo_kv = 200.0;             ///< position servo damping, N s/m
-  double finger_mass = 0.05;           ///< kg, each finger body of the mocap and servo drives (weight compensated)
+  double finger_mass = 0.05;           ///< kg, each finger body of the mocap, servo and compliant drives (weight compensated)
   double kinematic_finger_mass = 10.0; ///< kg, each finger body of the kinematic drive
   double thickness = 0.04;             ///< out-of-plane extrusion of the object, m
   double finger_clearance = 0.0;       ///< replay: finger surfaces this far off the planned contact points, m
