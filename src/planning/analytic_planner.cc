@@ -529,13 +529,13 @@ class Procedure {
 // pivot until the hull vertex behind it lands, then about that one. So the object
 // passes through one pose per hull edge, lying on it, turned from the start by the sum
 // of the hull's exterior angles in between. Procedure::Run samples each of these poses
-// (an increment never goes past a landing and is cut short only to meet the friction
-// cone) and fails as soon as finger 1 is below its radius at one. It can lift only once
-// finger 1's normal is within the cone (lift_tilt) around the vertical, and every
-// landing before that is passed on the way, whatever else the run does (a regrasp
-// does not move the object; any other failure only ends the run sooner). So when
-// finger 1 is lower than its radius above a hull edge the object lands on before its
-// normal reaches the cone, the run fails.
+// and the one where finger 1's normal meets the friction cone (lift_tilt) around the
+// vertical (an increment never goes past a landing and is cut short to meet the cone),
+// and fails as soon as finger 1 is below its radius at one. It can lift only from the
+// cone on, and every landing before it is passed on the way, whatever else the run
+// does (a regrasp does not move the object; any other failure only ends the run
+// sooner). So when finger 1 is lower than its radius above a hull edge the object
+// lands on before its normal reaches the cone, or where it reaches it, the run fails.
 //
 // The outline stands in for the run's own landing search (SwitchAngle) only where that
 // search cannot pick another vertex: each hull edge used has every other vertex well
@@ -554,13 +554,20 @@ class RollAhead {
     if (std::abs(tilt) <= lift_tilt + kTolerance) return false;  // lifts at once, or nearly
     // Rotation until finger 1's normal first enters the cone, from below (Run's to_cone).
     const double to_cone = tilt < 0 ? -lift_tilt - tilt : 2 * kPi - lift_tilt - tilt;
-    for (std::size_t m = 0; m < landings_.size() && landings_[m].turned < to_cone - kTolerance; ++m) {
+    const double lowest = s_.finger_radius - kTolerance * size_;
+    std::size_t m = 0;
+    for (; m < landings_.size() && landings_[m].turned < to_cone - kTolerance; ++m) {
       if (!Clean(m)) return false;
-      const Vec2 u = s_.polygon.vertex(landings_[m].from), w = s_.polygon.vertex(landings_[m].to);
-      const double height = Cross(w - u, f1.p_B - u) / (w - u).norm();
-      if (height < s_.finger_radius - kTolerance * size_) return true;
+      if (HeightTurned(f1.p_B, landings_[m].from, landings_[m].to, 0.0) < lowest) return true;
     }
-    return false;
+    // The pose where the normal meets the cone, turned on from the last landing (or the
+    // start) about its pivot, is sampled too: Run cuts the increment short to reach it
+    // and checks finger 1 there before it tries to lift.
+    if (m == landings_.size() || !(landings_[m].turned > to_cone + kTolerance) || !Clean(m)) return false;
+    const double turned = m == 0 ? 0.0 : landings_[m - 1].turned;
+    if (!(to_cone - turned > kTolerance)) return false;
+    const int from = m == 0 ? rest_i_ : landings_[m - 1].from, to = m == 0 ? rest_j_ : landings_[m - 1].to;
+    return HeightTurned(f1.p_B, from, to, to_cone - turned) < lowest;
   }
 
  private:
@@ -617,6 +624,15 @@ class RollAhead {
       landings_.push_back(Landing{from, to, turned});
     }
     clean_.assign(landings_.size(), -1);
+  }
+
+  // Height of body point p when the object, lying on the hull edge from -> to, has
+  // turned on by `turn` about `from` (its pivot from there on).
+  double HeightTurned(const Vec2& p, int from, int to, double turn) const {
+    const Vec2 u = s_.polygon.vertex(from);
+    const Vec2 along = (s_.polygon.vertex(to) - u).normalized();
+    const Vec2 d = p - u;
+    return d.dot(along) * std::sin(turn) + Cross(along, d) * std::cos(turn);
   }
 
   // The left turn (rad, in (-pi, pi]) of the boundary a -> b -> c at b.
