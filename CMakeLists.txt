@@ -41,6 +41,7 @@ add_library(tippick SHARED
   src/geometry/polygon.cc
   src/geometry/mesh_reader.cc
   src/geometry/mesh_projection.cc
+  src/geometry/convex_partition.cc
   src/mechanics/contact.cc
   src/mechanics/equilibrium.cc
   src/mechanics/equilibrium_lp.cc

@@ -1,8 +1,5 @@
 #include "tippick/planning/collision.h"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Partition_traits_2.h>
-#include <CGAL/partition_2.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/convex.h>
 #include <fcl/geometry/shape/halfspace.h>
@@ -63,28 +60,6 @@ Box2 BoxOf(const std::vector<Vec2>& points) {
   return box;
 }
 
-// Convex pieces of a simple CCW polygon: itself when convex, else a Hertel-Mehlhorn
-// partition (CGAL; at most four times the fewest pieces, made of the polygon's own
-// vertices, so no new coordinates are computed).
-std::vector<std::vector<Vec2>> ConvexPieces(const Polygon& polygon) {
-  if (polygon.IsConvex()) return {polygon.vertices()};
-  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-  using Traits = CGAL::Partition_traits_2<Kernel>;
-  std::vector<Traits::Point_2> points;
-  for (const Vec2& v : polygon.vertices()) points.emplace_back(v.x(), v.y());
-  std::list<Traits::Polygon_2> parts;
-  CGAL::approx_convex_partition_2(points.begin(), points.end(), std::back_inserter(parts),
-                                  Traits());
-  std::vector<std::vector<Vec2>> pieces;
-  for (const Traits::Polygon_2& part : parts) {
-    std::vector<Vec2> piece;
-    for (auto v = part.vertices_begin(); v != part.vertices_end(); ++v)
-      piece.emplace_back(v->x(), v->y());
-    pieces.push_back(std::move(piece));
-  }
-  return pieces;
-}
-
 // The convex CCW polygon extruded to |z| <= half_depth, faces wound outward.
 Geometry MakePrism(const std::vector<Vec2>& ccw, double half_depth) {
   const int n = static_cast<int>(ccw.size());
@@ -113,7 +88,7 @@ struct Piece {
 
 std::vector<Piece> MakePieces(const Polygon& polygon, double half_depth) {
   std::vector<Piece> pieces;
-  for (std::vector<Vec2>& vertices : ConvexPieces(polygon)) {
+  for (std::vector<Vec2>& vertices : ConvexPartition(polygon)) {
     Piece piece{std::move(vertices), {}, nullptr};
     piece.box = BoxOf(piece.vertices);
     piece.prism = MakePrism(piece.vertices, half_depth);

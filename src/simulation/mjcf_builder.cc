@@ -1,13 +1,8 @@
 #include "simulation/mjcf_builder.h"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Partition_traits_2.h>
-#include <CGAL/partition_2.h>
 
 #include <cmath>
 #include <cstdio>
-#include <iterator>
-#include <list>
 #include <sstream>
 
 #include "tippick/errors.h"
@@ -48,30 +43,7 @@ void CheckSettings(const SimulationSettings& s) {
 
 }  // namespace
 
-std::vector<std::vector<Vec2>> ConvexPieces(const Polygon& polygon) {
-  if (polygon.IsConvex()) return {polygon.vertices()};
-  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-  using Traits = CGAL::Partition_traits_2<Kernel>;
-  std::vector<Traits::Point_2> points;
-  points.reserve(polygon.vertices().size());
-  for (const Vec2& v : polygon.vertices()) points.emplace_back(v.x(), v.y());
-  std::list<Traits::Polygon_2> parts;
-  // The optimal partition is O(n^4); beyond a few dozen vertices its approximation.
-  if (polygon.size() <= 40)
-    CGAL::optimal_convex_partition_2(points.begin(), points.end(), std::back_inserter(parts),
-                                     Traits());
-  else
-    CGAL::approx_convex_partition_2(points.begin(), points.end(), std::back_inserter(parts),
-                                    Traits());
-  std::vector<std::vector<Vec2>> pieces;
-  for (const Traits::Polygon_2& part : parts) {
-    std::vector<Vec2> piece;
-    for (auto v = part.vertices_begin(); v != part.vertices_end(); ++v)
-      piece.emplace_back(v->x(), v->y());
-    pieces.push_back(std::move(piece));
-  }
-  return pieces;
-}
+std::vector<std::vector<Vec2>> ConvexPieces(const Polygon& polygon) { return ConvexPartition(polygon, 40); }
 
 std::array<double, 6> PrismInertia(const Polygon& polygon, const Vec2& com, double mass,
                                    double thickness) {

@@ -63,6 +63,12 @@ std::vector<Vec2> ConvexHull(const std::vector<Vec2>& points);
 /// Indices of the polygon's vertices on its convex hull, CCW, without collinear ones.
 std::vector<int> ConvexHullVertexIndices(const Polygon& polygon);
 
+/// Convex pieces of a simple CCW polygon, made of its own vertices: the polygon itself
+/// when convex; else CGAL's optimal convex partition (fewest pieces, O(n^4)) when it
+/// has at most `optimal_up_to` vertices, and otherwise its Hertel-Mehlhorn
+/// approximation (at most four times the fewest pieces).
+std::vector<std::vector<Vec2>> ConvexPartition(const Polygon& polygon, int optimal_up_to = 0);
+
 /// A hull edge the object can lie on. Its index is the polygon vertex it starts at:
 /// for a true polygon edge this is the edge index; an edge of the hull that bridges a
 /// concavity (from vertex i to a later vertex j) is also named by i.
