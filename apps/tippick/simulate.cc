@@ -33,6 +33,7 @@ struct SimulateOptions {
   std::string reference;
   std::string planner = "analytic";
   std::optional<int> trials;
+  int screen = 0;
   std::string noise = "paper";
   std::uint64_t seed = 1;
   double time_scale = 1.0;
@@ -121,12 +122,40 @@ std::vector<std::optional<PaperRow>> PaperRows(const BenchSuite& suite, const st
   return out;
 }
 
-Plan PlanCase(const PlanningProblem& problem, const SimulateOptions& o) {
-  if (o.planner == "analytic") return PlanAnalytic(problem, AnalyticPlannerOptions{});
+Plan PlanCase(const PlanningProblem& problem, const std::string& planner, std::uint64_t seed) {
+  if (planner == "analytic") return PlanAnalytic(problem, AnalyticPlannerOptions{});
   OmplPlannerOptions options;
-  options.planner = o.planner.substr(5);
-  options.seed = o.seed;
+  options.planner = planner.substr(5);
+  options.seed = seed;
   return PlanOmpl(problem, options);
+}
+
+// The plan a case is judged by: the one planner's, or with screening the plan of the
+// suite's planners that does best in a noise-free replay plus `screen` noisy trials
+// (their own seed, apart from the trials that are reported; ties go to the earlier
+// planner, a perfect score ends the screening).
+struct Candidate {
+  Plan plan;
+  std::string planner;
+};
+Candidate ChoosePlan(const PlanningProblem& problem, const std::vector<std::string>& planners, int screen,
+                     const NoiseModel& noise, std::uint64_t seed, const SimulationSettings& settings) {
+  std::optional<Candidate> best, first;
+  int best_score = -1;
+  for (const std::string& planner : planners) {
+    Candidate c{PlanCase(problem, planner, seed), planner};
+    if (!first) first = c;
+    if (c.plan.status != "solved") continue;
+    if (planners.size() == 1) return c;
+    const int score = RunTrials(c.plan, 1, NoiseModel{}, seed, settings).successes +
+                      (screen > 0 ? RunTrials(c.plan, screen, noise, seed + 7777777, settings).successes : 0);
+    if (score > best_score) {
+      best_score = score;
+      best = c;
+    }
+    if (score == 1 + screen) break;
+  }
+  return best ? *best : *first;
 }
 
 void WriteText(const std::string& path, const std::string& text) {
@@ -146,10 +175,10 @@ int RunSuite(const SimulateOptions& o, const NoiseModel& noise, int trials) {
   const std::vector<std::optional<PaperRow>> paper = PaperRows(suite, reference);
   const SurfaceTable surfaces = BundledSurfaces();
   MakeFolder(o.output);
-  if (o.planner != "analytic") {
-    SeedOmplOnce(o.seed);
-    SetOmplConsole(false);
-  }
+  // Candidates: --planner alone, or with --screen every planner of the suite.
+  const std::vector<std::string> planners = o.screen > 0 ? suite.planners : std::vector<std::string>{o.planner};
+  SeedOmplOnce(o.seed);
+  SetOmplConsole(false);
   std::vector<SimulationRow> rows;
   const int total = trials * static_cast<int>(suite.cases.size());
   for (std::size_t k = 0; k < suite.cases.size(); ++k) {
@@ -159,7 +188,10 @@ int RunSuite(const SimulateOptions& o, const NoiseModel& noise, int trials) {
     row.task = c.task;
     row.surface = c.surface.value_or(c.mu_ground ? "mu=" + std::to_string(*c.mu_ground) : "object's");
     row.paper = paper[k];
-    const Plan plan = PlanCase(LoadBenchCase(c, surfaces), o);
+    const Candidate chosen = ChoosePlan(LoadBenchCase(c, surfaces), planners, o.screen, noise, o.seed + 104729 * k,
+                                        Settings(o));
+    const Plan& plan = chosen.plan;
+    row.planner = chosen.planner;
     row.plan_status = plan.status == "solved" ? "solved" : plan.status + ": " + plan.reason;
     if (plan.status == "solved") {
       const int before = trials * static_cast<int>(k);
@@ -173,7 +205,13 @@ int RunSuite(const SimulateOptions& o, const NoiseModel& noise, int trials) {
   }
   ClearProgress();
   const std::string base = o.output + "/" + suite.name + "_simulation";
-  const std::string settings = "Planner " + o.planner + "; " + std::to_string(trials) + " trials per case; noise " +
+  std::string planner_text = o.planner;
+  if (o.screen > 0) {
+    planner_text = "the best of";
+    for (const std::string& p : planners) planner_text += " " + p;
+    planner_text += " by a noise-free replay and " + std::to_string(o.screen) + " noisy screening trials (seeds apart)";
+  }
+  const std::string settings = "Planner " + planner_text + "; " + std::to_string(trials) + " trials per case; noise " +
                                NoiseSpec(noise) + " (torque error: not applied, the replay is open loop); seed " +
                                std::to_string(o.seed) + "; paper: " + (reference.empty() ? "none" : reference) + ".";
   WriteText(base + ".csv", SimulationCsv(rows));
@@ -194,6 +232,8 @@ int RunSuite(const SimulateOptions& o, const NoiseModel& noise, int trials) {
 int RunSimulate(const SimulateOptions& o) {
   if (o.plan.empty() == o.suite.empty()) throw CLI::ValidationError("PLAN", "give either a plan file or --suite SUITE");
   if (o.trials && *o.trials < 1) throw CLI::ValidationError("--trials", "must be >= 1");
+  if (o.screen < 0) throw CLI::ValidationError("--screen", "must be >= 0");
+  if (o.screen > 0 && o.suite.empty()) throw CLI::ValidationError("--screen", "needs --suite");
   if (!(o.time_scale >= 1.0 && o.time_scale <= 100.0)) throw CLI::ValidationError("--time-scale", "must be in [1, 100]");
   const std::vector<std::string>& names = OmplPlannerNames();
   if (o.planner != "analytic" &&
@@ -217,6 +257,9 @@ void RegisterSimulate(CLI::App& app, int& exit_code) {
   c->add_option("--paper", o->reference,
                 "with --suite: the paper's results, one row per case (default SUITE_paper.csv beside the suite)");
   c->add_option("--planner", o->planner, "with --suite: planner of the cases (default analytic)");
+  c->add_option("--screen", o->screen,
+                "with --suite: plan with every planner of the suite and keep the plan that does best in a "
+                "noise-free replay and this many noisy screening trials (default 0: --planner only)");
   c->add_option("--trials", o->trials, "Monte-Carlo trials (default 10; 1 with --noise none)");
   c->add_option("--noise", o->noise,
                 "none, paper (default), or NAME=VALUE,... of com, mass, mu_ground, mu_finger, finger, torque "

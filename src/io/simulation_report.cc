@@ -120,7 +120,8 @@ SimulationTotals TotalsOf(const std::vector<SimulationRow>& rows) {
 
 std::string SimulationCsv(const std::vector<SimulationRow>& rows) {
   std::string out =
-      "case,task,surface,paper_platform,paper_trials,paper_successes,paper_rate,plan,trials,successes,rate,failures\n";
+      "case,task,surface,paper_platform,paper_trials,paper_successes,paper_rate,plan,planner,trials,successes,rate,"
+      "failures\n";
   for (const SimulationRow& r : rows) {
     std::string plan = r.plan_status;
     std::replace(plan.begin(), plan.end(), ',', ';');
@@ -131,7 +132,7 @@ std::string SimulationCsv(const std::vector<SimulationRow>& rows) {
     } else {
       out += ",,,";
     }
-    out += "," + plan + "," + std::to_string(r.trials) + "," + std::to_string(r.successes) + "," +
+    out += "," + plan + "," + r.planner + "," + std::to_string(r.trials) + "," + std::to_string(r.successes) + "," +
            Percent(r.successes, r.trials) + "," + Failures(r) + "\n";
   }
   return out;
@@ -147,7 +148,7 @@ std::string SimulationMarkdown(const std::vector<SimulationRow>& rows, const std
          rate(t.paper_pick_successes, t.paper_pick_trials) + " |\n";
   out += "| placing | " + rate(t.place_successes, t.place_trials) + " | " +
          rate(t.paper_place_successes, t.paper_place_trials) + " |\n\n";
-  out += "| case | task | surface | paper | simulation | failures | plan |\n|---|---|---|---|---|---|---|\n";
+  out += "| case | task | surface | paper | simulation | failures | planner | plan |\n|---|---|---|---|---|---|---|---|\n";
   for (const SimulationRow& r : rows) {
     const std::string paper = r.paper ? std::to_string(r.paper->successes) + "/" + std::to_string(r.paper->trials) +
                                             " (" + r.paper->platform + ")"
@@ -158,7 +159,7 @@ std::string SimulationMarkdown(const std::vector<SimulationRow>& rows, const std
     std::replace(plan.begin(), plan.end(), '|', '/');
     out += "| " + r.name + " | " + r.task + " | " + r.surface + " | " + paper + " | " +
            (r.trials > 0 ? std::to_string(r.successes) + "/" + std::to_string(r.trials) : "-") + " | " + failures +
-           " | " + plan + " |\n";
+           " | " + r.planner + " | " + plan + " |\n";
   }
   return out;
 }

@@ -137,7 +137,7 @@ for f in one_simulation.csv one_simulation.md one_simulation.svg; do
 done
 python3 -c 'import sys, xml.etree.ElementTree as E; E.parse(sys.argv[1])' "$tmp/sim_suite/one_simulation.svg" \
   || { echo "FAIL: the suite SVG is not well-formed"; failures=$((failures + 1)); }
-grep -q '^beverage_container,pick,rubber,,,,,solved,1,1,100.0,$' "$tmp/sim_suite/one_simulation.csv" \
+grep -q '^beverage_container,pick,rubber,,,,,solved,analytic,1,1,100.0,$' "$tmp/sim_suite/one_simulation.csv" \
   || { echo "FAIL: suite CSV row"; cat "$tmp/sim_suite/one_simulation.csv"; failures=$((failures + 1)); }
 
 # Bad inputs: tests/cli/bad_inputs.txt lists FILE CODE KEYWORD per line.

@@ -111,9 +111,9 @@ TEST_CASE("suite reports: totals, CSV, Markdown and SVG agree with the rows", "[
   paper.trials = 5;
   paper.successes = 4;
   std::vector<SimulationRow> rows(3);
-  rows[0] = SimulationRow{"a_pick", "pick", "rubber", paper, "solved", 10, 9, {{"slid_at_pivot", 1}}};
-  rows[1] = SimulationRow{"b_place", "place", "mdf", std::nullopt, "solved", 10, 10, {}};
-  rows[2] = SimulationRow{"c_pick", "pick", "carpet", paper, "infeasible: no antipodal pair, at all", 0, 0, {}};
+  rows[0] = SimulationRow{"a_pick", "pick", "rubber", paper, "solved", "analytic", 10, 9, {{"slid_at_pivot", 1}}};
+  rows[1] = SimulationRow{"b_place", "place", "mdf", std::nullopt, "solved", "ompl:RRT", 10, 10, {}};
+  rows[2] = SimulationRow{"c_pick", "pick", "carpet", paper, "infeasible: no antipodal pair, at all", "analytic", 0, 0, {}};
   const SimulationTotals t = TotalsOf(rows);
   CHECK(t.pick_trials == 10);
   CHECK(t.pick_successes == 9);
@@ -127,10 +127,10 @@ TEST_CASE("suite reports: totals, CSV, Markdown and SVG agree with the rows", "[
   int count = 0;
   while (std::getline(lines, line)) {
     ++count;
-    CHECK(std::count(line.begin(), line.end(), ',') == 11);  // the plan's comma is escaped
+    CHECK(std::count(line.begin(), line.end(), ',') == 12);  // the plan's comma is escaped
   }
   CHECK(count == 4);
-  CHECK(csv.find("a_pick,pick,rubber,DD arm,5,4,80.0,solved,10,9,90.0,slid_at_pivot:1") != std::string::npos);
+  CHECK(csv.find("a_pick,pick,rubber,DD arm,5,4,80.0,solved,analytic,10,9,90.0,slid_at_pivot:1") != std::string::npos);
 
   const std::string md = SimulationMarkdown(rows, "t", "settings");
   CHECK(md.find("| picking | 90.0 % (9/10) | 80.0 % (8/10) |") != std::string::npos);

@@ -31,6 +31,7 @@ struct SimulationRow {
   std::string surface;             ///< surface name, or "mu=..." when given as a number
   std::optional<PaperRow> paper;   ///< the paper's row for this case, when known
   std::string plan_status;         ///< "solved", or why no plan (then no trials)
+  std::string planner;             ///< the planner whose plan was simulated
   int trials = 0;
   int successes = 0;
   std::map<std::string, int> failures;  ///< failure reason name -> count
@@ -44,7 +45,7 @@ struct SimulationTotals {
 SimulationTotals TotalsOf(const std::vector<SimulationRow>& rows);
 
 /// CSV: case, task, surface, paper_platform, paper_trials, paper_successes,
-/// paper_rate, plan, trials, successes, rate, failures ("reason:count;...").
+/// paper_rate, plan, planner, trials, successes, rate, failures ("reason:count;...").
 std::string SimulationCsv(const std::vector<SimulationRow>& rows);
 
 /// Markdown: a heading, the settings line, the totals, the table.
