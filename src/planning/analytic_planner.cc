@@ -34,6 +34,7 @@
 #include "tippick/mechanics/antipodal.h"
 #include "tippick/mechanics/equilibrium.h"
 #include "planning/quasistatic.h"
+#include "planning/number_text.h"
 #include "tippick/planning/verify.h"
 
 namespace tippick {
@@ -43,12 +44,7 @@ using namespace quasistatic;  // NOLINT: the shared tolerances and angle helpers
 
 double Cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-std::string Num(double v, const char* format = "%.4g") {
-  if (v == 0.0) v = 0.0;  // no "-0" in messages
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, format, v);
-  return buffer;
-}
+std::string Num(double v) { return NumberText(v, 4); }
 
 PlanStep Step(const char* kind) {
   PlanStep step;
@@ -968,11 +964,8 @@ Plan PlanAnalytic(const PlanningProblem& problem, const AnalyticPlannerOptions& 
         if (!report.valid) return "plan failed verification: " + report.violation;
         // Collisions with the obstacles, and of the gripper's bar and shafts with the
         // ground (also on a bare table).
-        for (std::size_t k = 0; k < candidate.waypoints.size(); ++k) {
-          const WaypointCollision hit =
-              world.WaypointCollides(candidate, candidate.waypoints[k], problem.gripper_body);
-          if (hit) return "at waypoint " + std::to_string(k) + " the " + hit.Describe();
-        }
+        const std::string hit = world.FirstCollision(candidate, problem.gripper_body);
+        if (!hit.empty()) return hit;
         return std::nullopt;
       };
       std::string reason;

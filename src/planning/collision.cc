@@ -323,6 +323,14 @@ bool CollisionWorld::GripperBodyCollides(const std::array<Vec2, 2>& fingers, con
   return impl_->GripperHit(fingers, p_WCom, finger_radius, gripper) != kNoHit;
 }
 
+std::string CollisionWorld::FirstCollision(const Plan& plan, const GripperGeometry& gripper) const {
+  for (std::size_t k = 0; k < plan.waypoints.size(); ++k) {
+    const WaypointCollision hit = WaypointCollides(plan, plan.waypoints[k], gripper);
+    if (hit) return "at waypoint " + std::to_string(k) + " the " + hit.Describe();
+  }
+  return "";
+}
+
 WaypointCollision CollisionWorld::WaypointCollides(const Plan& plan, const Waypoint& waypoint,
                                                    const GripperGeometry& gripper) const {
   const auto report = [this](CollisionPart part, int hit) {

@@ -13,6 +13,7 @@
 #include <ompl/tools/benchmark/Benchmark.h>
 
 #include "ompl_hybrid.h"
+#include "planning/number_text.h"
 #include "tippick/errors.h"
 #include "tippick/mechanics/equilibrium.h"
 #include "tippick/planning/analytic_planner.h"
@@ -64,11 +65,7 @@ double MinimumMargin(const Plan& plan) {
   return lowest;
 }
 
-std::string Text(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.9g", v);
-  return buffer;
-}
+std::string Text(double v) { return NumberText(v, 9); }
 
 double Median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -126,11 +123,7 @@ std::vector<BenchPlannerResult> RunBenchmark(const std::string& experiment, cons
       plan = analytic->plan();
       have_plan = plan.status == "solved";
       if (have_plan) {
-        have_plan = VerifyPlan(plan).valid;
-        const CollisionWorld world(problem.scene);
-        for (std::size_t k = 0; have_plan && world.obstacle_count() > 0 && k < plan.waypoints.size(); ++k) {
-          if (world.WaypointCollides(plan, plan.waypoints[k], problem.gripper_body)) have_plan = false;
-        }
+        have_plan = VerifyPlan(plan).valid && CollisionWorld(problem.scene).FirstCollision(plan, problem.gripper_body).empty();
       }
     } else if (p->getProblemDefinition()->hasExactSolution()) {
       plan = setup.BlankPlan(name, settings.seed);

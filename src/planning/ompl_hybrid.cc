@@ -18,6 +18,7 @@
 // RNG, not seedable from outside).
 
 #include "ompl_hybrid.h"
+#include "planning/number_text.h"
 
 #include <algorithm>
 #include <chrono>
@@ -282,11 +283,7 @@ class FirstSolution : public P {
   }
 };
 
-std::string Num(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.4g", v);
-  return buffer;
-}
+std::string Num(double v) { return NumberText(v, 4); }
 
 }  // namespace
 
@@ -445,11 +442,8 @@ std::string HybridSetup::ToPlan(const oc::PathControl& path, bool simplify, Plan
   const VerifyReport report = VerifyPlan(*plan);
   if (!report.valid) return "internal error: the plan failed verification: " + report.violation;
   const PlanningProblem& p = model.problem();
-  const CollisionWorld world(p.scene);
-  for (std::size_t k = 0; k < plan->waypoints.size(); ++k) {
-    const WaypointCollision hit = world.WaypointCollides(*plan, plan->waypoints[k], p.gripper_body);
-    if (hit) return "internal error: at waypoint " + std::to_string(k) + " the " + hit.Describe();
-  }
+  const std::string hit = CollisionWorld(p.scene).FirstCollision(*plan, p.gripper_body);
+  if (!hit.empty()) return "internal error: " + hit;
   if (info) {
     info->operations = static_cast<int>(ops.size());
     info->operations_found = found;

@@ -9,15 +9,12 @@
 #include "tippick/errors.h"
 #include "tippick/geometry/polygon.h"
 #include "tippick/mechanics/equilibrium.h"
+#include "planning/number_text.h"
 
 namespace tippick {
 namespace {
 
-std::string Num(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.9g", v);
-  return buffer;
-}
+std::string Num(double v) { return NumberText(v, 9); }
 
 std::string Pt(const Vec2& p) { return "(" + Num(p.x()) + ", " + Num(p.y()) + ")"; }
 

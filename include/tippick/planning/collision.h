@@ -89,6 +89,10 @@ class CollisionWorld {
   WaypointCollision WaypointCollides(const Plan& plan, const Waypoint& waypoint,
                                      const GripperGeometry& gripper) const;
 
+  /// The plan's first colliding waypoint as "at waypoint K the ..." (Describe), or
+  /// empty when every waypoint is clear.
+  std::string FirstCollision(const Plan& plan, const GripperGeometry& gripper) const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
