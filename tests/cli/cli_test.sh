@@ -139,6 +139,11 @@ python3 -c 'import sys, xml.etree.ElementTree as E; E.parse(sys.argv[1])' "$tmp/
   || { echo "FAIL: the suite SVG is not well-formed"; failures=$((failures + 1)); }
 grep -q '^beverage_container,pick,rubber,,,,,solved,analytic,1,1,100.0,$' "$tmp/sim_suite/one_simulation.csv" \
   || { echo "FAIL: suite CSV row"; cat "$tmp/sim_suite/one_simulation.csv"; failures=$((failures + 1)); }
+printf 'name: two\nplanners: [ompl:RRT, analytic]\ncases: [{object: %s/data/objects/beverage_container.yaml, delta: 0.059, surface: rubber}]\n' "$SRC" > "$tmp/two.yaml"
+expect 0 "" -- simulate --suite "$tmp/two.yaml" --screen 1 --trials 1 --noise none -o "$tmp/sim_screen"
+grep -Eq '^beverage_container,pick,rubber,,,,,solved,(ompl:RRT|analytic),1,' "$tmp/sim_screen/two_simulation.csv" \
+  || { echo "FAIL: screened suite CSV row"; cat "$tmp/sim_screen/two_simulation.csv"; failures=$((failures + 1)); }
+expect 64 "screen" -- simulate "$tmp/sim_plan.json" --screen 2
 
 # Bad inputs: tests/cli/bad_inputs.txt lists FILE CODE KEYWORD per line.
 while read -r file code keyword; do
