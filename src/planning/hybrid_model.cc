@@ -493,8 +493,9 @@ struct Model::Impl {
     // The pivot: the ground vertex on the side the object turns towards; with the
     // arm, the one at its motor axis.
     State cur = s;
+    const std::vector<Vec2> start_vertices = VerticesW(Pose(s));
     if (arm) {
-      const std::vector<Vec2> vertices = VerticesW(Pose(s));
+      const std::vector<Vec2>& vertices = start_vertices;
       int pivot = -1;
       for (int i = 0; i < n; ++i) {
         const Vec2& v = vertices[static_cast<std::size_t>(i)];
@@ -504,7 +505,7 @@ struct Model::Impl {
       cur.pivot = pivot;
       cur.x = vertices[static_cast<std::size_t>(pivot)].x();
     } else {
-      const std::vector<Vec2> vertices = VerticesW(Pose(s));
+      const std::vector<Vec2>& vertices = start_vertices;
       int pivot = s.pivot;
       for (int i = 0; i < n; ++i) {
         const Vec2& v = vertices[static_cast<std::size_t>(i)];
@@ -680,16 +681,17 @@ struct Model::Impl {
     if (LowestOnArc(stay_W.y(), start + pose.z(), landing->swing) < problem.gripper.finger_radius - 1e-12) {
       return Broken(s);
     }
-    for (int k = 1; k < record_n; ++k) {
+    Vec2 previous_W = ToWorld(pose, swung(0, record_n));
+    for (int k = 1; k <= record_n; ++k) {
       const Vec2 p_W = ToWorld(pose, swung(k, record_n));
-      if (about_finger1 ? Collides(pose, stay_W, p_W, false) : Collides(pose, p_W, stay_W, false)) {
-        return Broken(s);
+      if (k < record_n) {  // the landing itself was certified above
+        if (about_finger1 ? Collides(pose, stay_W, p_W, false) : Collides(pose, p_W, stay_W, false)) {
+          return Broken(s);
+        }
+        if (arm && !ArmTakes(Base(s), stay_W, p_W)) return Broken(s);  // theta2 through its range
       }
-      if (arm && !ArmTakes(Base(s), stay_W, p_W)) return Broken(s);  // theta2 through its range
-    }
-    for (int k = 1; arm && k <= record_n; ++k) {
-      const Vec2 from_W = ToWorld(pose, swung(k - 1, record_n)), to_W = ToWorld(pose, swung(k, record_n));
-      if (!ArmMoves(Base(s), stay_W, from_W, stay_W, to_W)) return Broken(s);
+      if (arm && !ArmMoves(Base(s), stay_W, previous_W, stay_W, p_W)) return Broken(s);
+      previous_W = p_W;
     }
     if (trace) {
       PlanStep step;
@@ -736,15 +738,15 @@ struct Model::Impl {
       step.kind = "lift";
       AddStep(trace, step);
     }
+    Vec2 f1_before = ToWorld(base, f->f1.p_B), f2_before = ToWorld(base, f->f2.p_B);
     for (int k = 1; k <= steps; ++k) {
       const Vec3 pose = lifted(k);
       const Vec2 f1_W = ToWorld(pose, f->f1.p_B), f2_W = ToWorld(pose, f->f2.p_B);
       if (Collides(pose, f1_W, f2_W)) return Broken(s);
       if (arm && !ArmTakes(Base(s), f1_W, f2_W)) return Broken(s);  // theta1 through its range
-      const Vec3 before = lifted(k - 1);
-      if (arm && !ArmMoves(Base(s), ToWorld(before, f->f1.p_B), ToWorld(before, f->f2.p_B), f1_W, f2_W)) {
-        return Broken(s);
-      }
+      if (arm && !ArmMoves(Base(s), f1_before, f2_before, f1_W, f2_W)) return Broken(s);
+      f1_before = f1_W;
+      f2_before = f2_W;
       Record(trace, k == steps ? Pose(out) : pose, *f, f1_W, f2_W, Phase::kLifted, margin);
     }
     return out;
