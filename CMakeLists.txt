@@ -45,6 +45,7 @@ add_library(tippick SHARED
   src/mechanics/contact.cc
   src/mechanics/equilibrium.cc
   src/mechanics/equilibrium_lp.cc
+  src/mechanics/grip_force.cc
   src/mechanics/closure.cc
   src/mechanics/antipodal.cc
   src/planning/plan.cc
@@ -153,6 +154,7 @@ if(TIPPICK_BUILD_TESTS)
     tests/geometry/mesh_reader_test.cc
     tests/geometry/mesh_projection_test.cc
     tests/mechanics/equilibrium_test.cc
+    tests/mechanics/grip_force_test.cc
     tests/mechanics/closure_test.cc
     tests/mechanics/antipodal_test.cc
     tests/kinematics/dd_arm_test.cc

@@ -9,7 +9,9 @@
 #include <limits>
 #include <vector>
 
+#include "tippick/errors.h"
 #include "tippick/mechanics/equilibrium.h"
+#include "tippick/mechanics/grip_force.h"
 
 namespace tippick {
 namespace {
@@ -93,6 +95,28 @@ EquilibriumResult CheckEquilibriumLP(const std::vector<Contact>& contacts, doubl
   result.margin = MarginOf(result.shifts);
   result.in_equilibrium = result.margin >= 0.0;
   return result;
+}
+
+// min sum cost_k lambda_k subject to the cone program with rhs -W_gravity.
+double MinimumNormalForceLP(const std::vector<Contact>& contacts, const std::vector<bool>& counted,
+                            double mass, const Vec2& com_W, double g) {
+  if (counted.size() != contacts.size()) ThrowInvalidData("grip force: one counted flag per contact");
+  const Wrench target = -GravityWrench(mass, com_W, g);
+  if (target.isZero(0.0)) return 0.0;
+  std::vector<Contact> unit = contacts;
+  for (Contact& c : unit) {
+    if (c.n_W.norm() > 0) c.n_W.normalize();
+  }
+  const std::vector<Wrench> generators = WrenchConeGenerators(unit);
+  if (!AllFinite(generators) || !target.allFinite()) ThrowInvalidData("grip force: input is not finite");
+  if (generators.empty()) return kInfinity;
+  Program lp = ConeProgram(generators, target);
+  for (std::size_t k = 0; k < generators.size(); ++k) {
+    if (counted[k / 2]) lp.set_c(static_cast<int>(k), 1.0);
+  }
+  const Solution solution = Solve(lp);
+  if (solution.is_infeasible()) return kInfinity;
+  return CGAL::to_double(solution.objective_value());
 }
 
 }  // namespace tippick
