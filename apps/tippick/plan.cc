@@ -29,6 +29,7 @@ struct PlanOptions {
   std::optional<std::string> surface;
   std::optional<double> mu_finger;
   double finger_radius = 0.004;
+  std::optional<double> max_grip_force;
   std::optional<int> rest_edge;
   std::string planner = "analytic";
   double time_limit = 10.0;
@@ -72,10 +73,12 @@ int RunPlan(const PlanOptions& o) {
   }
   CheckCoefficient(o.mu_ground, "--mu-ground");
   CheckCoefficient(o.mu_finger, "--mu-finger");
+  if (o.max_grip_force && !(*o.max_grip_force > 0.0)) ThrowInvalidData("--max-grip-force must be a force > 0 N");
   const SurfaceTable surfaces = BundledSurfaces();
   const ObjectModel object = ReadObjectFile(o.object_path, surfaces);
 
   PlanningProblem problem{object, GripperSpec{*o.delta, o.finger_radius}};
+  if (o.max_grip_force) problem.gripper.max_grip_force = *o.max_grip_force;
   problem.mu_finger = o.mu_finger.value_or(object.mu_finger.value_or(kDefaultFingerFriction));
   if (o.mu_ground) {
     problem.mu_ground = *o.mu_ground;
@@ -154,6 +157,9 @@ void RegisterPlan(CLI::App& app, int& exit_code) {
   c->add_option("--surface", o->surface, "ground surface name from data/surfaces.yaml");
   c->add_option("--mu-finger", o->mu_finger, "object-finger friction coefficient");
   c->add_option("--finger-radius", o->finger_radius, "finger radius, m (default 0.004)");
+  c->add_option("--max-grip-force", o->max_grip_force,
+                "lift only where the fingers need at most this total normal force to hold the object, N "
+                "(default: no bound)");
   c->add_option("--rest-edge", o->rest_edge, "resting edge at the start (see inspect)");
   c->add_option("--planner", o->planner, "planner name (see --list-planners)");
   c->add_option("--time", o->time_limit, "planning time limit of an OMPL planner, s (default 10; the search stops at its first plan)");

@@ -37,6 +37,7 @@ struct SimulateOptions {
   std::string noise = "paper";
   std::uint64_t seed = 1;
   double time_scale = 1.0;
+  std::optional<double> max_grip_force;
   bool json = false;
 };
 
@@ -188,8 +189,9 @@ int RunSuite(const SimulateOptions& o, const NoiseModel& noise, int trials) {
     row.task = c.task;
     row.surface = c.surface.value_or(c.mu_ground ? "mu=" + std::to_string(*c.mu_ground) : "object's");
     row.paper = paper[k];
-    const Candidate chosen = ChoosePlan(LoadBenchCase(c, surfaces), planners, o.screen, noise, o.seed + 104729 * k,
-                                        Settings(o));
+    PlanningProblem problem = LoadBenchCase(c, surfaces);
+    if (o.max_grip_force) problem.gripper.max_grip_force = *o.max_grip_force;
+    const Candidate chosen = ChoosePlan(problem, planners, o.screen, noise, o.seed + 104729 * k, Settings(o));
     const Plan& plan = chosen.plan;
     row.planner = chosen.planner;
     row.plan_status = plan.status == "solved" ? "solved" : plan.status + ": " + plan.reason;
@@ -210,6 +212,11 @@ int RunSuite(const SimulateOptions& o, const NoiseModel& noise, int trials) {
     planner_text = "the best of";
     for (const std::string& p : planners) planner_text += " " + p;
     planner_text += " by a noise-free replay and " + std::to_string(o.screen) + " noisy screening trials (seeds apart)";
+  }
+  if (o.max_grip_force) {
+    char bound[64];
+    std::snprintf(bound, sizeof bound, " (lifts needing at most %g N between the fingers)", *o.max_grip_force);
+    planner_text += bound;
   }
   const std::string settings = "Planner " + planner_text + "; " + std::to_string(trials) + " trials per case; noise " +
                                NoiseSpec(noise) + " (torque error: not applied, the replay is open loop); seed " +
@@ -235,6 +242,8 @@ int RunSimulate(const SimulateOptions& o) {
   if (o.screen < 0) throw CLI::ValidationError("--screen", "must be >= 0");
   if (o.screen > 0 && o.suite.empty()) throw CLI::ValidationError("--screen", "needs --suite");
   if (!(o.time_scale >= 1.0 && o.time_scale <= 100.0)) throw CLI::ValidationError("--time-scale", "must be in [1, 100]");
+  if (o.max_grip_force && o.suite.empty()) throw CLI::ValidationError("--max-grip-force", "needs --suite");
+  if (o.max_grip_force && !(*o.max_grip_force > 0.0)) throw CLI::ValidationError("--max-grip-force", "must be > 0 N");
   const std::vector<std::string>& names = OmplPlannerNames();
   if (o.planner != "analytic" &&
       !(o.planner.rfind("ompl:", 0) == 0 && std::find(names.begin(), names.end(), o.planner.substr(5)) != names.end())) {
@@ -260,6 +269,8 @@ void RegisterSimulate(CLI::App& app, int& exit_code) {
   c->add_option("--screen", o->screen,
                 "with --suite: plan with every planner of the suite and keep the plan that does best in a "
                 "noise-free replay and this many noisy screening trials (default 0: --planner only)");
+  c->add_option("--max-grip-force", o->max_grip_force,
+                "with --suite: plan lifts that need at most this total normal force between the fingers, N");
   c->add_option("--trials", o->trials, "Monte-Carlo trials (default 10; 1 with --noise none)");
   c->add_option("--noise", o->noise,
                 "none, paper (default), or NAME=VALUE,... of com, mass, mu_ground, mu_finger, finger, torque "

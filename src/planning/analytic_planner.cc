@@ -17,7 +17,9 @@
 //   tip:     ground + ONE finger (either), both with friction: the arm may press the
 //            object onto the ground, but the fingers never squeeze it between them;
 //   regrasp: ground (friction) + finger 1 (friction), the band of Fig. 4(a);
-//   lift:    finger 1 (friction) + finger 2 frictionless, finger 1 under the object.
+//   lift:    finger 1 (friction) + finger 2 frictionless, finger 1 under the object;
+//            with GripperSpec::max_grip_force, the gentlest distribution with both
+//            fingers' friction within it.
 
 #include "tippick/planning/analytic_planner.h"
 
@@ -63,6 +65,7 @@ struct Setup {
   Polygon polygon;
   Vec2 com_B;
   double mass, gravity, delta, finger_radius, mu_ground, mu_finger;
+  double max_grip_force;  ///< N, the lift's bound on the fingers' total normal force
   AnalyticPlannerOptions options;
   GripperGeometry gripper_body;
   bool mirrored = false;   ///< the mirror image (clockwise tipping)
@@ -243,7 +246,9 @@ class Procedure {
     const double tilt = std::abs(Wrap(Angle(NormalW(f1, pose)) - kPi / 2));
     if (tilt > c_.lift_tilt + 1e-12) return false;
     const double mu2 = c_.squeeze_free ? 0.0 : s_.mu_finger;
-    return Holds({FingerContact(f1, pose, s_.mu_finger), FingerContact(f2, pose, mu2)}, pose);
+    const Contact under = FingerContact(f1, pose, s_.mu_finger), other = FingerContact(f2, pose, mu2);
+    return Holds({under, other}, pose) &&
+           GripWithin(under, other, s_.mu_finger, s_.mass, ToWorld(pose, s_.com_B), s_.gravity, s_.max_grip_force);
   }
 
   // Rotation (CCW, rad) about the pivot until the next vertex lands on the ground:
@@ -948,7 +953,8 @@ Plan PlanAnalytic(const PlanningProblem& problem, const AnalyticPlannerOptions& 
       const int rest_i = cw ? MirrorVertex(rest.end_vertex, n) : rest.index;
       const int rest_j = cw ? MirrorVertex(rest.index, n) : rest.end_vertex;
       const Setup setup{mirrored_or_not, com_B, object.mass, problem.gravity, problem.gripper.delta,
-                        problem.gripper.finger_radius, problem.mu_ground, problem.mu_finger, options,
+                        problem.gripper.finger_radius, problem.mu_ground, problem.mu_finger,
+                        problem.gripper.max_grip_force, options,
                         problem.gripper_body, cw, has_obstacles};
       if (cw && !mirrored_pairs) {
         mirrored_pairs = FindAntipodalPairs(setup.polygon, setup.delta, setup.mu_finger);

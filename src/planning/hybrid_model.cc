@@ -6,7 +6,9 @@
 //            may press the object onto the ground; the fingers never squeeze it);
 //   during a regrasp: ground + the finger that stays, with friction;
 //   lifted:  the finger under the object with friction, its normal within a fraction
-//            of its friction cone from the vertical, the other finger frictionless.
+//            of its friction cone from the vertical, the other finger frictionless;
+//            with GripperSpec::max_grip_force, the gentlest distribution with both
+//            fingers' friction within it.
 // With an arm (the paper's direct-drive arm, kinematics/dd_arm.h) every grasped state
 // must also be one the arm can hold: finger 1 on the circle of radius link_a about
 // the motor axis, both joints in range; and the operations become the arm's own
@@ -287,7 +289,12 @@ struct Model::Impl {
       const BoundaryPoint& a = under == 0 ? f.f1 : f.f2;
       const BoundaryPoint& b = under == 0 ? f.f2 : f.f1;
       if (Tilt(a, pose) > max_tilt) continue;
-      best = std::max(best, Margin({FingerContact(a, pose, problem.mu_finger), FingerContact(b, pose, 0.0)}, pose));
+      const Contact c_under = FingerContact(a, pose, problem.mu_finger), c_other = FingerContact(b, pose, 0.0);
+      if (!GripWithin(c_under, c_other, problem.mu_finger, problem.object.mass, ToWorld(pose, com_B), problem.gravity,
+                      problem.gripper.max_grip_force)) {
+        continue;
+      }
+      best = std::max(best, Margin({c_under, c_other}, pose));
     }
     return best;
   }

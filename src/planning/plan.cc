@@ -25,6 +25,7 @@ void ValidateProblem(const PlanningProblem& p) {
   if (!(std::isfinite(p.gripper.finger_radius) && p.gripper.finger_radius >= 0)) {
     ThrowInvalidData("finger radius must be >= 0 m");
   }
+  if (!(p.gripper.max_grip_force > 0)) ThrowInvalidData("max grip force must be > 0 N");
   if (!(std::isfinite(p.mu_ground) && p.mu_ground >= 0)) ThrowInvalidData("ground friction must be >= 0");
   if (!(std::isfinite(p.mu_finger) && p.mu_finger >= 0)) ThrowInvalidData("finger friction must be >= 0");
   if (!(std::isfinite(p.gravity) && p.gravity > 0)) ThrowInvalidData("gravity must be > 0");

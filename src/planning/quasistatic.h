@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "tippick/mechanics/grip_force.h"
 #include "tippick/types.h"
 
 namespace tippick::quasistatic {
@@ -23,5 +24,16 @@ inline double Wrap(double a) {
 
 /// Direction of v, rad.
 inline double Angle(const Vec2& v) { return std::atan2(v.y(), v.x()); }
+
+/// The lift's force bound (GripperSpec::max_grip_force): the gentlest distribution
+/// holding the object on the two fingers, both with friction mu_finger, needs at most
+/// max_force of normal force between them. True at once for max_force = +infinity.
+inline bool GripWithin(const Contact& under, const Contact& other, double mu_finger, double mass,
+                       const Vec2& com_W, double g, double max_force) {
+  if (std::isinf(max_force)) return true;
+  Contact a = under, b = other;
+  a.mu = b.mu = mu_finger;
+  return MinimumNormalForce({a, b}, {true, true}, mass, com_W, g) <= max_force;
+}
 
 }  // namespace tippick::quasistatic

@@ -16,6 +16,7 @@ namespace tippick {
 namespace {
 
 using test::MakeObject;
+using test::LiftGripForce;
 using test::MakeProblem;
 
 // The plan as another tool would see it: written, read back, verified from the file.
@@ -155,6 +156,40 @@ TEST_CASE("CoM right above a vertex of the resting edge: that edge is not a star
   PlanningProblem problem = MakeProblem(tri, 0.05);
   problem.rest_edge = 0;
   CHECK_THROWS_AS(PlanAnalytic(problem), InputError);
+}
+
+TEST_CASE("a grip force bound keeps lifts that need more force between the fingers out", "[planner][grip]") {
+  const PlanningProblem free_problem = MakeProblem(Container(), 0.06);
+  Plan free = PlanAnalytic(free_problem);
+  REQUIRE(free.status == "solved");
+  free.planning_time_s = 0.0;
+  const double needed = LiftGripForce(free);
+  REQUIRE(needed > 0);
+  const double weight = free.mass * free.gravity;
+  CHECK(needed > 2 * weight);  // the container's lift is a cantilever
+  // A bound just above what the plan needs changes nothing, byte for byte.
+  PlanningProblem loose = free_problem;
+  loose.gripper.max_grip_force = needed * 1.01;
+  Plan same = PlanAnalytic(loose);
+  same.planning_time_s = 0.0;
+  CHECK(PlanToJson(same) == PlanToJson(free));
+  // Below it, the plan lifts elsewhere within the bound, or there is none.
+  for (const double fraction : {0.9, 0.5, 0.2}) {
+    PlanningProblem tight = free_problem;
+    tight.gripper.max_grip_force = needed * fraction;
+    const Plan bounded = PlanAnalytic(tight);
+    INFO("bound " << tight.gripper.max_grip_force << " N");
+    if (bounded.status == "solved") {
+      CHECK(LiftGripForce(bounded) <= tight.gripper.max_grip_force * (1 + 1e-9));
+      CHECK(VerifyRoundTrip(bounded).valid);
+    } else {
+      CHECK(bounded.status == "infeasible");
+      CHECK_FALSE(bounded.reason.empty());
+    }
+  }
+  PlanningProblem bad = free_problem;
+  bad.gripper.max_grip_force = 0.0;
+  CHECK_THROWS_AS(PlanAnalytic(bad), InputError);
 }
 
 TEST_CASE("friction too low for the grasp: infeasible, never a wrong plan", "[planner]") {

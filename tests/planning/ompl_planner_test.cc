@@ -16,6 +16,7 @@ namespace tippick {
 namespace {
 
 using test::MakeObject;
+using test::LiftGripForce;
 using test::MakeProblem;
 
 ObjectModel Container() {
@@ -99,6 +100,20 @@ TEST_CASE("OMPL: a place is the pick reversed and lets go at the end", "[ompl]")
   const Plan plan = PlanOmpl(problem, Options("PDST", 3));
   CheckSolvedPlan(plan, problem);
   for (const PlanContact& c : plan.waypoints.back().contacts) CHECK(c.with == "ground");
+}
+
+TEST_CASE("OMPL: with a grip force bound the plan lifts where the fingers need less", "[ompl][grip]") {
+  // The steel bar of Table I (25.4 x 105 mm, 265 g) at the paper's 25.5 mm.
+  const ObjectModel bar = MakeObject("metal_bar", {{0, 0}, {0.0254, 0}, {0.0254, 0.105}, {0, 0.105}}, 0.265);
+  PlanningProblem problem = MakeProblem(bar, 0.0255);
+  const Plan free = PlanOmpl(problem, Options("RRT", 1));
+  CheckSolvedPlan(free, problem);
+  const double needed = LiftGripForce(free);
+  REQUIRE(needed > 0);
+  problem.gripper.max_grip_force = 0.9 * needed;
+  const Plan bounded = PlanOmpl(problem, Options("RRT", 1));
+  CheckSolvedPlan(bounded, problem);
+  CHECK(LiftGripForce(bounded) <= problem.gripper.max_grip_force * (1 + 1e-9));
 }
 
 TEST_CASE("OMPL: bad requests are errors, hopeless ones are answers", "[ompl]") {

@@ -1,10 +1,13 @@
 #pragma once
 // Helpers shared by the planning tests.
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
 #include "tippick/geometry/object_model.h"
+#include "tippick/mechanics/grip_force.h"
+#include "tippick/planning/plan.h"
 #include "tippick/planning/problem.h"
 
 namespace tippick::test {
@@ -25,6 +28,25 @@ inline PlanningProblem MakeProblem(const ObjectModel& object, double delta, doub
   problem.mu_ground = mu_ground;
   problem.mu_finger = mu_finger;
   return problem;
+}
+
+/// The largest total normal force the plan's lifted waypoints (the lift step's) need
+/// between the fingers, by the exact LP with both fingers at the plan's finger
+/// friction: independent of the planners' own test. -1 when a lifted waypoint does
+/// not list exactly two finger contacts.
+inline double LiftGripForce(const Plan& plan) {
+  double worst = 0;
+  for (const Waypoint& w : plan.waypoints) {
+    if (plan.steps[static_cast<std::size_t>(w.step)].kind != "lift") continue;
+    std::vector<Contact> fingers;
+    for (const PlanContact& c : w.contacts) {
+      if (c.with != "ground") fingers.push_back(Contact{c.point, c.normal, plan.mu_finger});
+    }
+    if (fingers.size() != 2) return -1;
+    worst = std::max(worst, MinimumNormalForceLP(fingers, {true, true}, plan.mass,
+                                                 ToWorld(w.object_pose, plan.com), plan.gravity));
+  }
+  return worst;
 }
 
 }  // namespace tippick::test

@@ -2,6 +2,7 @@
 /// What a planner is asked: the object, the gripper, friction and the task.
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -18,6 +19,11 @@ namespace tippick {
 struct GripperSpec {
   double delta = 0.0;            ///< finger distance, m, > 0
   double finger_radius = 0.004;  ///< m; fingers keep at least this far above the ground
+  /// Largest total normal force the two fingers may need to hold the lifted object, N
+  /// (> 0). A lifted state counts only when the gentlest force distribution that holds
+  /// it, both fingers with friction (MinimumNormalForce, mechanics/grip_force.h), needs
+  /// at most this. +infinity: no bound (the default).
+  double max_grip_force = std::numeric_limits<double>::infinity();
 };
 
 /// A planning query.
