@@ -22,12 +22,6 @@ struct Pose2 {
 
 Pose2 PoseOf(const Vec3& p) { return {p.head<2>(), p.z()}; }
 
-// The gripper frame: origin at finger 1's centre, x towards finger 2.
-Pose2 GripperFrame(const Vec2& c1, const Vec2& c2) {
-  const Vec2 d = c2 - c1;
-  return {c1, std::atan2(d.y(), d.x())};
-}
-
 // Largest distance between where two poses put the object's hull vertices.
 double HullDistance(const std::vector<Vec2>& hull, const Pose2& a, const Pose2& b) {
   double worst = 0;
@@ -218,7 +212,7 @@ SimulationResult SimulatePlan(const Plan& plan, const SimulationSettings& settin
   bool touched = false;
   bool failed = false;
   bool held = false;       // in a stretch the plan holds in the fingers alone
-  Pose2 grasp_ref;         // object-in-gripper error at the start of that stretch
+  std::array<Vec2, 2> grasp_ref{Vec2::Zero(), Vec2::Zero()};  // finger centres in the object frame when that stretch began
   const int check_every = std::max(1, static_cast<int>(std::lround(0.002 / settings.timestep)));
   long long n = 0;
   auto fail = [&](FailureReason reason, const std::string& message, int step) {
@@ -284,16 +278,19 @@ SimulationResult SimulatePlan(const Plan& plan, const SimulationSettings& settin
     const bool now_held = t >= plan_start &&
                           (place ? (track.Held() && t < plan_end) : (track.Held() || t >= plan_end));
     if (now_held) {
-      const Pose2 g_act = GripperFrame(scene.FingerPosition(0), scene.FingerPosition(1));
-      const Pose2 g_plan = GripperFrame(track.Centre(0), track.Centre(1));
-      const Pose2 rel = g_plan.Inverse().Then(planned).Inverse().Then(g_act.Inverse().Then(actual));
-      if (!held) grasp_ref = rel;
+      // Slip is relative sliding at the contacts: each finger centre's travel in the
+      // object's frame since the stretch began. (A turn of the object with both fingers
+      // sticking, as the gripper's own compliance lets it sag, moves neither.)
+      const Pose2 to_body = actual.Inverse();
+      const std::array<Vec2, 2> in_body{to_body.Apply(scene.FingerPosition(0)),
+                                        to_body.Apply(scene.FingerPosition(1))};
+      if (!held) grasp_ref = in_body;
       held = true;
-      const double slip = HullDistance(hull, rel, grasp_ref);
+      const double slip = std::max((in_body[0] - grasp_ref[0]).norm(), (in_body[1] - grasp_ref[1]).norm());
       result.max_grasp_slip = std::max(result.max_grasp_slip, slip);
       if (slip > settings.grasp_slip_limit) {
         fail(FailureReason::kSlippedOutOfGrasp,
-             "the object slipped " + Mm(slip) + " in the fingers' frame", step);
+             "a finger slipped " + Mm(slip) + " along the object", step);
         break;
       }
     } else {

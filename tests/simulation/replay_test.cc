@@ -1,10 +1,14 @@
 // Physics replay of planned picks and places: verified plans work noise-free, plans
 // that cannot work fail with the right reason, and a replay is deterministic.
 
+#include <algorithm>
+#include <cmath>
 #include <string>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
+#include "tippick/geometry/polygon.h"
 #include "tippick/io/object_file.h"
 #include "tippick/planning/analytic_planner.h"
 #include "tippick/simulation/monte_carlo.h"
@@ -60,6 +64,36 @@ TEST_CASE("noise-free verified picks and places of bundled objects succeed", "[s
     if (std::string(c.task) == "pick") CHECK(r.final_height >= 0.005);
     CHECK(r.sim_time > plan.waypoints.back().t);
   }
+}
+
+TEST_CASE("slip is sliding at the contacts, not the object turning with a compliant gripper",
+          "[simulation]") {
+  // The steel bar's lift holds it across its 25.4 mm width, fingers 3.6 mm apart
+  // sideways. On soft finger pads (a distance stiffness of 1e4 N/m) the bar turns
+  // between them as the pads give, while both contacts stick.
+  const Plan plan = BundledPlan("metal_bar", 0.0255, "rubber");
+  SimulationSettings soft;
+  soft.spacing_stiffness = 1e4;
+  std::vector<SimulationSample> trace;
+  const SimulationResult r = SimulatePlan(plan, soft, {}, &trace);
+  // The turn, from the trace: hull vertices in the frame of the two fingers, from the
+  // first sample of the lift to the last.
+  const std::vector<Vec2> hull = ConvexHull(plan.polygon);
+  auto in_gripper = [&](const SimulationSample& x, const Vec2& v_B) {
+    const Vec2 v_W = Rotate(x.pose.z(), v_B) + x.pose.head<2>();
+    const Vec2 d = x.fingers[1] - x.fingers[0];
+    return Rotate(-std::atan2(d.y(), d.x()), Vec2(v_W - x.fingers[0]));
+  };
+  const int lift = static_cast<int>(plan.steps.size()) - 1;
+  const auto first = std::find_if(trace.begin(), trace.end(), [&](const SimulationSample& x) { return x.step == lift; });
+  REQUIRE(first != trace.end());
+  double turn = 0;
+  for (const Vec2& v : hull) turn = std::max(turn, (in_gripper(trace.back(), v) - in_gripper(*first, v)).norm());
+  INFO(FailureReasonName(r.reason) << ": " << r.message << "; turn " << turn << " m, slip " << r.max_grasp_slip << " m");
+  CHECK(turn > 2 * r.max_grasp_slip);  // the bar turns in the fingers' frame ...
+  CHECK(turn > 0.003);                 // ... beyond the slip limit at the hull,
+  CHECK(r.max_grasp_slip < 0.002);     // while the fingers stay near where they touched
+  CHECK(r.message.find("slipped") == std::string::npos);
 }
 
 TEST_CASE("the compliant mount absorbs a 0.2 mm placement error that jams rigid fingers",
