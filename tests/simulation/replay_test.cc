@@ -5,28 +5,14 @@
 
 #include <catch2/catch.hpp>
 
-#include "tippick/io/object_file.h"
-#include "tippick/planning/analytic_planner.h"
+#include "simulation/simulation_test_util.h"
 #include "tippick/simulation/monte_carlo.h"
 #include "tippick/simulation/physics.h"
 
 namespace tippick {
 namespace {
 
-// A verified analytic plan of a bundled object (data/benchmarks/table1.yaml deltas).
-Plan BundledPlan(const std::string& object, double delta, const std::string& surface,
-                 const std::string& task = "pick") {
-  const SurfaceTable surfaces = BundledSurfaces();
-  const ObjectModel model =
-      ReadObjectFile(std::string(TIPPICK_SOURCE_DATA_DIR) + "/objects/" + object + ".yaml", surfaces);
-  PlanningProblem problem(model, GripperSpec{delta, 0.004});
-  problem.mu_ground = surfaces.at(surface);
-  if (model.mu_finger) problem.mu_finger = *model.mu_finger;
-  problem.task = task;
-  Plan plan = PlanAnalytic(problem);
-  REQUIRE(plan.status == "solved");
-  return plan;
-}
+using test::BundledPlan;
 
 Plan Container() { return BundledPlan("beverage_container", 0.059, "rubber"); }
 
