@@ -27,6 +27,8 @@ find_package(fcl REQUIRED)
 find_package(ompl 1.5 REQUIRED)
 # MuJoCo 2.2.2 (libmujoco-dev; its imported target mujoco::mujoco needs libqhull-dev's headers).
 find_package(mujoco 2.2 REQUIRED)
+# std::thread: the Monte-Carlo trials run on several threads.
+find_package(Threads REQUIRED)
 # libompl itself only: it brings its Boost libraries along (OMPL_LIBRARIES also
 # names Boost's development links, which Debian's libompl-dev does not install).
 find_library(TIPPICK_OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIR} NO_DEFAULT_PATH REQUIRED)
@@ -77,7 +79,8 @@ target_include_directories(tippick
 target_include_directories(tippick SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(tippick
   PUBLIC Eigen3::Eigen
-  PRIVATE CGAL::CGAL yaml-cpp nlohmann_json::nlohmann_json ${POLYCLIPPING_LIBRARY} fcl ${TIPPICK_OMPL_LIBRARY} mujoco::mujoco)
+  PRIVATE CGAL::CGAL yaml-cpp nlohmann_json::nlohmann_json ${POLYCLIPPING_LIBRARY} fcl ${TIPPICK_OMPL_LIBRARY} mujoco::mujoco
+          Threads::Threads)
 target_compile_definitions(tippick PRIVATE
   TIPPICK_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   TIPPICK_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/tippick")

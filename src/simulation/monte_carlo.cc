@@ -2,9 +2,15 @@
 
 #include "tippick/simulation/monte_carlo.h"
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
+#include <mutex>
+#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -44,6 +50,66 @@ constexpr Field kFields[] = {
     {"mu_ground", &NoiseModel::mu_ground, true}, {"mu_finger", &NoiseModel::mu_finger, true},
     {"finger", &NoiseModel::finger, false},     {"torque", &NoiseModel::torque, true},
 };
+
+// Runs run(0), ..., run(count - 1), each once, on `workers` new threads, and calls
+// report(done, j) on the calling thread after each finished job j (done = 1, 2, ...,
+// in the order they finished), so the caller's callback needs no locking. An exception
+// in a job or in report stops the jobs not yet started; after every thread has ended
+// it is rethrown (report's first, else the lowest job's).
+void RunPool(int workers, std::size_t count, const std::function<void(std::size_t)>& run,
+             const std::function<void(int, std::size_t)>& report) {
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+  std::vector<std::exception_ptr> errors(count);
+  std::mutex mutex;  // guards finished and running
+  std::condition_variable changed;
+  std::vector<std::size_t> finished;
+  int running = workers;
+  const auto work = [&] {
+    for (std::size_t j = 0; !stop && (j = next++) < count;) {
+      try {
+        run(j);
+      } catch (...) {
+        errors[j] = std::current_exception();
+        stop = true;
+        break;
+      }
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        finished.push_back(j);
+      }
+      changed.notify_one();
+    }
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      --running;
+    }
+    changed.notify_one();
+  };
+  std::vector<std::thread> pool;
+  std::exception_ptr report_error;
+  try {
+    for (int i = 0; i < workers; ++i) pool.emplace_back(work);
+    std::size_t reported = 0;
+    std::unique_lock<std::mutex> lock(mutex);
+    for (bool ended = false; !ended;) {
+      changed.wait(lock, [&] { return finished.size() > reported || running == 0; });
+      ended = running == 0;  // then finished is complete
+      const std::vector<std::size_t> fresh(finished.begin() + static_cast<std::ptrdiff_t>(reported), finished.end());
+      lock.unlock();
+      for (std::size_t j : fresh) report(static_cast<int>(++reported), j);
+      lock.lock();
+    }
+  } catch (...) {
+    report_error = std::current_exception();
+    stop = true;
+  }
+  for (std::thread& t : pool) t.join();
+  if (report_error) std::rethrow_exception(report_error);
+  for (const std::exception_ptr& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+}
 
 std::string Trim(const std::string& s) {
   const auto a = s.find_first_not_of(" \t");
@@ -147,22 +213,70 @@ PhysicalPerturbation SampleNoise(const NoiseModel& noise, std::uint64_t seed, in
   return p;
 }
 
-TrialsReport RunTrials(const Plan& plan, int trials, const NoiseModel& noise, std::uint64_t seed,
-                       const SimulationSettings& settings, const std::function<void(int, int)>& progress) {
-  if (trials < 1) ThrowInvalidData("the number of trials must be >= 1");
-  TrialsReport report;
-  report.trials = trials;
-  const Vec2 tangent = PlacementTangent(plan);
-  for (int k = 0; k < trials; ++k) {
-    const SimulationResult result = SimulatePlan(plan, settings, SampleNoise(noise, seed, k, tangent));
-    if (result.success) {
-      ++report.successes;
-    } else {
-      report.failures.push_back(TrialFailure{k, result.reason, result.failure_time, result.message});
-    }
-    if (progress) progress(k + 1, trials);
+int TrialThreads(int threads, int jobs) {
+  if (threads < 0) ThrowInvalidData("the number of threads must be >= 0 (0: one per core)");
+  // hardware_concurrency() is 0 when the core count is unknown: then one thread.
+  const int wanted = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
+  return std::clamp(wanted, 1, std::max(jobs, 1));
+}
+
+std::vector<TrialsReport> RunTrialBatches(const std::vector<TrialBatch>& batches, int threads,
+                                          const std::function<void(int, int, std::size_t)>& progress) {
+  // One job per trial, batch by batch and in trial order within a batch.
+  struct Job {
+    std::size_t batch;
+    int trial;
+  };
+  std::vector<Job> jobs;
+  std::vector<Vec2> tangents;
+  for (std::size_t b = 0; b < batches.size(); ++b) {
+    if (batches[b].trials < 1) ThrowInvalidData("the number of trials must be >= 1");
+    tangents.push_back(PlacementTangent(batches[b].plan));
+    for (int k = 0; k < batches[b].trials; ++k) jobs.push_back(Job{b, k});
   }
-  return report;
+  const int total = static_cast<int>(jobs.size());
+  const int workers = TrialThreads(threads, total);
+  // Each job writes only its own slot: the results do not depend on which thread ran
+  // what, or when.
+  std::vector<SimulationResult> results(jobs.size());
+  const auto run = [&](std::size_t j) {
+    const TrialBatch& batch = batches[jobs[j].batch];
+    results[j] = SimulatePlan(batch.plan, batch.settings,
+                              SampleNoise(batch.noise, batch.seed, jobs[j].trial, tangents[jobs[j].batch]));
+  };
+  const auto report = [&](int done, std::size_t j) {
+    if (progress) progress(done, total, jobs[j].batch);
+  };
+  if (workers == 1) {
+    for (std::size_t j = 0; j < jobs.size(); ++j) {
+      run(j);
+      report(static_cast<int>(j) + 1, j);
+    }
+  } else {
+    RunPool(workers, jobs.size(), run, report);
+  }
+  std::vector<TrialsReport> reports(batches.size());
+  for (std::size_t b = 0; b < batches.size(); ++b) reports[b].trials = batches[b].trials;
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    TrialsReport& r = reports[jobs[j].batch];
+    const SimulationResult& result = results[j];
+    if (result.success) {
+      ++r.successes;
+    } else {
+      r.failures.push_back(TrialFailure{jobs[j].trial, result.reason, result.failure_time, result.message});
+    }
+    r.state_hashes.push_back(result.state_hash);
+  }
+  return reports;
+}
+
+TrialsReport RunTrials(const Plan& plan, int trials, const NoiseModel& noise, std::uint64_t seed,
+                       const SimulationSettings& settings, const std::function<void(int, int)>& progress,
+                       int threads) {
+  if (trials < 1) ThrowInvalidData("the number of trials must be >= 1");
+  std::function<void(int, int, std::size_t)> each;
+  if (progress) each = [&progress](int done, int total, std::size_t) { progress(done, total); };
+  return RunTrialBatches({TrialBatch{plan, trials, noise, seed, settings}}, threads, each).front();
 }
 
 std::string TrialsJson(const TrialsReport& report) {

@@ -14,7 +14,11 @@
 namespace tippick {
 namespace {
 
-// MuJoCo's XML compiler keeps global state while it parses.
+// Scenes are built on several threads at once (RunTrials). mj_loadXML keeps the last
+// parsed model in a global (for mj_saveLastXML); MuJoCo 2.2.2 itself holds a mutex over
+// the whole parse and compile, this one makes that explicit for any build. The VFS
+// calls and mj_makeData touch only their arguments, and stepping needs no lock: every
+// scene has its own mjModel and mjData.
 std::mutex& LoaderMutex() {
   static std::mutex mutex;
   return mutex;

@@ -4,9 +4,12 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <thread>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
+#include "simulation/simulation_test_util.h"
 #include "tippick/errors.h"
 #include "tippick/io/simulation_report.h"
 
@@ -72,6 +75,74 @@ TEST_CASE("noise samples: inside the model's bounds, a function of (seed, trial)
   CHECK(none.com_offset.isZero());
   CHECK(none.mass_scale == 1.0);
   CHECK(none.finger_offset.isZero());
+}
+
+TEST_CASE("thread counts: 0 is one per core, clamped to the trials; negative is an error", "[simulation][threads]") {
+  CHECK(TrialThreads(1, 10) == 1);
+  CHECK(TrialThreads(8, 3) == 3);
+  CHECK(TrialThreads(2, 1) == 1);
+  const int all = TrialThreads(0, 1000);
+  CHECK(all >= 1);
+  CHECK(all == std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
+  CHECK(TrialThreads(0, 1) == 1);
+  CHECK_THROWS_AS(TrialThreads(-1, 10), InputError);
+  // An exception in a trial (here: the plan is not solved) reaches the caller.
+  Plan unsolved;
+  unsolved.status = "infeasible";
+  CHECK_THROWS_AS(RunTrials(unsolved, 4, PaperNoise(), 1, {}, nullptr, 2), InputError);
+}
+
+TEST_CASE("trials on several threads report exactly what one thread does", "[simulation][threads]") {
+  // The container pick at paper noise, seed 1: trials 0, 2 and 3 fail for three
+  // reasons at three times, so every field of a failure is compared.
+  const Plan plan = test::BundledPlan("beverage_container", 0.059, "rubber");
+  constexpr int kTrials = 4;
+  const auto run = [&](int threads) {
+    std::vector<int> calls;
+    const std::thread::id caller = std::this_thread::get_id();
+    const TrialsReport report = RunTrials(
+        plan, kTrials, PaperNoise(), 1, {},
+        [&](int done, int total) {
+          CHECK(std::this_thread::get_id() == caller);  // the callback needs no locking
+          CHECK(total == kTrials);
+          calls.push_back(done);
+        },
+        threads);
+    CHECK(calls == std::vector<int>{1, 2, 3, 4});
+    return report;
+  };
+  const TrialsReport one = run(1);
+  REQUIRE(one.trials == kTrials);
+  REQUIRE(one.state_hashes.size() == kTrials);
+  CHECK(one.successes == 1);
+  CHECK(one.failures.size() == 3);
+  const auto same = [&](const TrialsReport& other) {
+    CHECK(other.trials == one.trials);
+    CHECK(other.successes == one.successes);
+    CHECK(other.state_hashes == one.state_hashes);
+    REQUIRE(other.failures.size() == one.failures.size());
+    for (std::size_t i = 0; i < one.failures.size(); ++i) {
+      CHECK(other.failures[i].trial == one.failures[i].trial);
+      CHECK(other.failures[i].reason == one.failures[i].reason);
+      CHECK(other.failures[i].t == one.failures[i].t);
+      CHECK(other.failures[i].message == one.failures[i].message);
+    }
+    CHECK(TrialsJson(other) == TrialsJson(one));
+  };
+  same(run(3));  // more threads than cores, and than trials per thread
+  // Batches share one pool; each report is what RunTrials gives for that batch alone.
+  std::vector<std::size_t> order;
+  const std::vector<TrialsReport> batches = RunTrialBatches(
+      {TrialBatch{plan, 1, NoiseModel{}, 9, {}}, TrialBatch{plan, kTrials, PaperNoise(), 1, {}}}, 2,
+      [&](int done, int total, std::size_t batch) {
+        CHECK(done == static_cast<int>(order.size()) + 1);
+        CHECK(total == kTrials + 1);
+        order.push_back(batch);
+      });
+  REQUIRE(batches.size() == 2);
+  CHECK(batches[0].successes == 1);  // the noise-free replay
+  same(batches[1]);
+  CHECK(std::count(order.begin(), order.end(), 1u) == kTrials);
 }
 
 TEST_CASE("the paper's Table I as bundled: 34 rows, read strictly", "[simulation][report]") {

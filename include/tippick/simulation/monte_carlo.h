@@ -3,6 +3,7 @@
 /// world differs from the plan's model by sampled noise, and each trial says whether
 /// the pick or place still works, or why not.
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -66,15 +67,44 @@ struct TrialFailure {
 struct TrialsReport {
   int trials = 0;
   int successes = 0;
-  std::vector<TrialFailure> failures;  ///< in trial order
+  std::vector<TrialFailure> failures;      ///< in trial order
+  std::vector<std::uint64_t> state_hashes;  ///< every trial's SimulationResult::state_hash, in trial order
 };
 
+/// The worker threads that run `jobs` trials when `threads` are asked for: 0 means one
+/// per core (std::thread::hardware_concurrency()); the result is clamped to [1, jobs].
+/// Throws InputError(kInvalidData) for threads < 0.
+int TrialThreads(int threads, int jobs);
+
 /// Runs `trials` replays of a solved plan, trial k perturbed by SampleNoise(noise,
-/// seed, k). `progress(done, trials)` is called after each trial when given. Throws
-/// InputError for a plan that is not solved.
+/// seed, k), on TrialThreads(threads, trials) threads (1: one after another on the
+/// calling thread). Each trial is a function of (plan, settings, noise, seed, k)
+/// alone and the report is assembled in trial order, so it is the same for any
+/// number of threads. `progress(done, trials)` is called on the calling thread after
+/// each finished trial, done = 1, 2, ..., trials. Throws InputError for a plan that is
+/// not solved; an exception in a trial stops the others and is rethrown here.
 TrialsReport RunTrials(const Plan& plan, int trials, const NoiseModel& noise, std::uint64_t seed,
                        const SimulationSettings& settings = {},
-                       const std::function<void(int, int)>& progress = nullptr);
+                       const std::function<void(int, int)>& progress = nullptr, int threads = 0);
+
+/// One batch of RunTrialBatches: `trials` replays of `plan`, trial k perturbed by
+/// SampleNoise(noise, seed, k), as RunTrials.
+struct TrialBatch {
+  Plan plan;
+  int trials = 0;
+  NoiseModel noise;
+  std::uint64_t seed = 0;
+  SimulationSettings settings;
+};
+
+/// Runs the trials of several batches (e.g. every case of a suite) on one pool of
+/// TrialThreads(threads, all trials) threads, so a short batch does not leave a core
+/// idle; report i is what RunTrials would return for batch i. `progress(done, total,
+/// batch)` is called on the calling thread after each finished trial (done = 1, 2, ...,
+/// total, the trials of all batches; `batch`: the one that trial belonged to).
+std::vector<TrialsReport> RunTrialBatches(
+    const std::vector<TrialBatch>& batches, int threads = 0,
+    const std::function<void(int, int, std::size_t)>& progress = nullptr);
 
 /// The report as one JSON object: {"trials", "successes", "failures": [{"trial",
 /// "reason", "t", "message"}]}.
