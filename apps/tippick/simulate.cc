@@ -1,4 +1,4 @@
-// `tippick simulate PLAN.json [--trials N] [--noise SPEC] [--seed S] [--json]`: replays
+// `tippick simulate PLAN.json [--trials N] [--noise SPEC] [--seed S] [--threads N] [--json]`: replays
 // a plan in MuJoCo, with noise, and says how often it works and why not;
 // `tippick simulate --suite SUITE.yaml -o DIR`: plans every case of a suite and
 // reports its trials beside the paper's Table I (docs/simulation.md).
@@ -13,6 +13,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "commands.h"
 #include "tippick/errors.h"
@@ -37,6 +38,7 @@ struct SimulateOptions {
   std::string noise = "paper";
   std::uint64_t seed = 1;
   double time_scale = 1.0;
+  int threads = 0;  // 0: one per core
   bool json = false;
 };
 
@@ -78,9 +80,12 @@ int RunOnePlan(const SimulateOptions& o, const NoiseModel& noise, int trials) {
     ThrowInvalidData(o.plan + ": the plan's status is '" + plan.status + "'; only a solved plan can be simulated");
   }
   const bool bar = !o.json && trials > 1;
-  const TrialsReport report = RunTrials(plan, trials, noise, o.seed, Settings(o), [&](int done, int total) {
-    if (bar) ShowProgress("trials", done, total);
-  });
+  const TrialsReport report = RunTrials(
+      plan, trials, noise, o.seed, Settings(o),
+      [&](int done, int total) {
+        if (bar) ShowProgress("trials", done, total);
+      },
+      o.threads);
   if (bar) ClearProgress();
   if (o.json) {
     std::cout << TrialsJson(report) << '\n';
@@ -139,7 +144,7 @@ struct Candidate {
   std::string planner;
 };
 Candidate ChoosePlan(const PlanningProblem& problem, const std::vector<std::string>& planners, int screen,
-                     const NoiseModel& noise, std::uint64_t seed, const SimulationSettings& settings) {
+                     const NoiseModel& noise, std::uint64_t seed, const SimulationSettings& settings, int threads) {
   std::optional<Candidate> best, first;
   int best_score = -1;
   for (const std::string& planner : planners) {
@@ -147,8 +152,11 @@ Candidate ChoosePlan(const PlanningProblem& problem, const std::vector<std::stri
     if (!first) first = c;
     if (c.plan.status != "solved") continue;
     if (planners.size() == 1) return c;
-    const int score = RunTrials(c.plan, 1, NoiseModel{}, seed, settings).successes +
-                      (screen > 0 ? RunTrials(c.plan, screen, noise, seed + 7777777, settings).successes : 0);
+    // The noise-free replay and the screening trials run side by side.
+    std::vector<TrialBatch> batches{TrialBatch{c.plan, 1, NoiseModel{}, seed, settings}};
+    if (screen > 0) batches.push_back(TrialBatch{c.plan, screen, noise, seed + 7777777, settings});
+    int score = 0;
+    for (const TrialsReport& r : RunTrialBatches(batches, threads)) score += r.successes;
     if (score > best_score) {
       best_score = score;
       best = c;
@@ -179,8 +187,13 @@ int RunSuite(const SimulateOptions& o, const NoiseModel& noise, int trials) {
   const std::vector<std::string> planners = o.screen > 0 ? suite.planners : std::vector<std::string>{o.planner};
   SeedOmplOnce(o.seed);
   SetOmplConsole(false);
+  // Plan every case in order (the OMPL planners share one seeded random stream), then
+  // run the reported trials of all cases on one pool of threads, so that a case with
+  // few trials leaves no core idle.
   std::vector<SimulationRow> rows;
-  const int total = trials * static_cast<int>(suite.cases.size());
+  std::vector<TrialBatch> batches;
+  std::vector<std::size_t> batch_row;  // the row of each batch
+  const int cases = static_cast<int>(suite.cases.size());
   for (std::size_t k = 0; k < suite.cases.size(); ++k) {
     const BenchCase& c = suite.cases[k];
     SimulationRow row;
@@ -189,19 +202,28 @@ int RunSuite(const SimulateOptions& o, const NoiseModel& noise, int trials) {
     row.surface = c.surface.value_or(c.mu_ground ? "mu=" + std::to_string(*c.mu_ground) : "object's");
     row.paper = paper[k];
     const Candidate chosen = ChoosePlan(LoadBenchCase(c, surfaces), planners, o.screen, noise, o.seed + 104729 * k,
-                                        Settings(o));
+                                        Settings(o), o.threads);
     const Plan& plan = chosen.plan;
     row.planner = chosen.planner;
     row.plan_status = plan.status == "solved" ? "solved" : plan.status + ": " + plan.reason;
     if (plan.status == "solved") {
-      const int before = trials * static_cast<int>(k);
-      const TrialsReport report = RunTrials(plan, trials, noise, o.seed + 104729 * k, Settings(o),
-                                            [&](int done, int) { ShowProgress(c.name, before + done, total); });
-      row.trials = report.trials;
-      row.successes = report.successes;
-      for (const TrialFailure& f : report.failures) ++row.failures[FailureReasonName(f.reason)];
+      batches.push_back(TrialBatch{plan, trials, noise, o.seed + 104729 * k, Settings(o)});
+      batch_row.push_back(k);
     }
     rows.push_back(row);
+    ShowProgress("planned " + c.name, static_cast<int>(k) + 1, cases);
+  }
+  if (!batches.empty()) {
+    const std::vector<TrialsReport> reports =
+        RunTrialBatches(batches, o.threads, [&](int done, int total, std::size_t b) {
+          ShowProgress(rows[batch_row[b]].name, done, total);
+        });
+    for (std::size_t b = 0; b < batches.size(); ++b) {
+      SimulationRow& row = rows[batch_row[b]];
+      row.trials = reports[b].trials;
+      row.successes = reports[b].successes;
+      for (const TrialFailure& f : reports[b].failures) ++row.failures[FailureReasonName(f.reason)];
+    }
   }
   ClearProgress();
   const std::string base = o.output + "/" + suite.name + "_simulation";
@@ -234,6 +256,7 @@ int RunSimulate(const SimulateOptions& o) {
   if (o.trials && *o.trials < 1) throw CLI::ValidationError("--trials", "must be >= 1");
   if (o.screen < 0) throw CLI::ValidationError("--screen", "must be >= 0");
   if (o.screen > 0 && o.suite.empty()) throw CLI::ValidationError("--screen", "needs --suite");
+  if (o.threads < 0) throw CLI::ValidationError("--threads", "must be >= 0 (0: one per core)");
   if (!(o.time_scale >= 1.0 && o.time_scale <= 100.0)) throw CLI::ValidationError("--time-scale", "must be in [1, 100]");
   const std::vector<std::string>& names = OmplPlannerNames();
   if (o.planner != "analytic" &&
@@ -266,6 +289,9 @@ void RegisterSimulate(CLI::App& app, int& exit_code) {
                 "(docs/simulation.md)");
   c->add_option("--seed", o->seed, "random seed of the noise (default 1)");
   c->add_option("--time-scale", o->time_scale, "play the plan this many times slower (default 1)");
+  c->add_option("--threads", o->threads,
+                "trials run on this many threads (default 0: one per core; 1: one after another); "
+                "the results do not depend on it");
   c->add_flag("--json", o->json, "print {trials, successes, failures} as JSON");
   c->callback([o, &exit_code] { exit_code = RunSimulate(*o); });
 }

@@ -124,6 +124,14 @@ expect 0 "" -- plan "$BC" --delta 0.059 -o "$tmp/sim_plan.json"
 expect 0 "" -- simulate "$tmp/sim_plan.json" --noise none --json
 python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["trials"] == 1 and d["successes"] == 1 and d["failures"] == [], d' "$tmp/out" \
   || { echo "FAIL: simulate --json output"; failures=$((failures + 1)); }
+# --threads: the same JSON on one thread and on two (seeded paper noise: three of these
+# four trials fail, so the failures' order, times and messages are compared too).
+expect 1 "" -- simulate "$tmp/sim_plan.json" --trials 4 --threads 1 --json
+cp "$tmp/out" "$tmp/threads1.json"
+expect 1 "" -- simulate "$tmp/sim_plan.json" --trials 4 --threads 2 --json
+cmp -s "$tmp/threads1.json" "$tmp/out" \
+  || { echo "FAIL: simulate --threads 1 and --threads 2 differ"; diff "$tmp/threads1.json" "$tmp/out"; failures=$((failures + 1)); }
+expect 64 "threads" -- simulate "$tmp/sim_plan.json" --threads -1
 expect 65 "wind" -- simulate "$tmp/sim_plan.json" --noise wind=3
 expect 65 "mass" -- simulate "$tmp/sim_plan.json" --noise mass=1.5
 expect 64 "trials" -- simulate "$tmp/sim_plan.json" --trials 0
