@@ -95,7 +95,11 @@ std::string BuildMjcf(const SceneSpec& spec, const SimulationSettings& settings,
     << settings.iterations << "\" tolerance=\"" << Num(settings.tolerance)
     << "\" noslip_iterations=\"" << settings.noslip_iterations << "\" noslip_tolerance=\""
     << Num(settings.noslip_tolerance) << "\"/>\n";
-  x << "  <size nconmax=\"400\" njmax=\"2000\"/>\n";
+  // Room for 100 contacts and 400 constraint rows: the Table I replays use at most 5
+  // and 15. mj_makeData clears the whole arena, so these sizes are paid in every trial
+  // (njmax 2000 touched 47 MB, about half the suite's time); PhysicsScene::Step fails
+  // loudly if a replay ever needs more.
+  x << "  <size nconmax=\"100\" njmax=\"400\"/>\n";
   x << "  <asset>\n";
   for (std::size_t k = 0; k < parts.size(); ++k) {
     x << "    <mesh name=\"piece" << k << "\" vertex=\"";

@@ -219,6 +219,12 @@ void PhysicsScene::Step() {
     s.d->qfrc_applied[s.finger_dof_y[i]] -= s.finger_mass * s.gravity.y();
   }
   mj_step(s.m, s.d);
+  // MuJoCo drops what does not fit and only counts a warning: that would be a wrong
+  // answer, not a slow one.
+  if (s.d->warning[mjWARN_CONTACTFULL].number > 0 || s.d->warning[mjWARN_CNSTRFULL].number > 0) {
+    throw std::runtime_error("simulation: more contacts or constraint rows than the model has room for (" +
+                             std::to_string(s.m->nconmax) + " contacts, " + std::to_string(s.m->njmax) + " rows)");
+  }
 }
 
 void PhysicsScene::Advance(double seconds) {

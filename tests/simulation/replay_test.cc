@@ -177,5 +177,29 @@ TEST_CASE("the model is built from the plan: pieces, mass, friction", "[simulati
   CHECK_THROWS(SimulatePlan(Plan{}));
 }
 
+TEST_CASE("more contacts than the model has room for is an error, not a dropped contact",
+          "[simulation]") {
+  // A comb of 60 teeth standing on the ground: each tooth is its own convex piece with
+  // its own contacts with the plane, more than the model's 100.
+  SceneSpec comb;
+  const int teeth = 60;
+  const double pitch = 0.004, tooth = 0.002, height = 0.01, back = 0.005;
+  comb.object.polygon.push_back(Vec2(0, height + back));
+  for (int k = 0; k < teeth; ++k) {
+    const double x = k * pitch;
+    comb.object.polygon.push_back(Vec2(x, height));
+    comb.object.polygon.push_back(Vec2(x, 0));
+    comb.object.polygon.push_back(Vec2(x + tooth, 0));
+    comb.object.polygon.push_back(Vec2(x + tooth, height));
+  }
+  comb.object.polygon.push_back(Vec2((teeth - 1) * pitch + tooth, height + back));
+  std::reverse(comb.object.polygon.begin(), comb.object.polygon.end());  // counter-clockwise
+  comb.object.com = Vec2(teeth * pitch / 2, height);
+  comb.object.mass = 0.1;
+  PhysicsScene scene(comb, SimulationSettings{});
+  REQUIRE(scene.piece_count() > 50);
+  CHECK_THROWS_WITH(scene.Advance(0.05), Catch::Contains("more contacts or constraint rows"));
+}
+
 }  // namespace
 }  // namespace tippick
