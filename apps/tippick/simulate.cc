@@ -251,6 +251,10 @@ int RunSuite(const SimulateOptions& o, const NoiseModel& noise, int trials) {
   std::cout << suite.name << " in simulation: picking " << t.pick_successes << "/" << t.pick_trials << " ("
             << Percent(t.pick_successes, t.pick_trials) << "), placing " << t.place_successes << "/" << t.place_trials
             << " (" << Percent(t.place_successes, t.place_trials) << ")";
+  if (t.pick_cases_without_plan + t.place_cases_without_plan > 0) {
+    std::cout << "; no plan for " << t.pick_cases_without_plan << " picking and " << t.place_cases_without_plan
+              << " placing cases";
+  }
   if (!reference.empty()) {
     std::cout << "; paper: picking " << Percent(t.paper_pick_successes, t.paper_pick_trials) << ", placing "
               << Percent(t.paper_place_successes, t.paper_place_trials);

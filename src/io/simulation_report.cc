@@ -110,6 +110,7 @@ SimulationTotals TotalsOf(const std::vector<SimulationRow>& rows) {
     const bool pick = r.task == "pick";
     (pick ? t.pick_trials : t.place_trials) += r.trials;
     (pick ? t.pick_successes : t.place_successes) += r.successes;
+    if (r.plan_status != "solved") ++(pick ? t.pick_cases_without_plan : t.place_cases_without_plan);
     if (r.paper) {
       (pick ? t.paper_pick_trials : t.paper_place_trials) += r.paper->trials;
       (pick ? t.paper_pick_successes : t.paper_place_successes) += r.paper->successes;
@@ -148,6 +149,10 @@ std::string SimulationMarkdown(const std::vector<SimulationRow>& rows, const std
          rate(t.paper_pick_successes, t.paper_pick_trials) + " |\n";
   out += "| placing | " + rate(t.place_successes, t.place_trials) + " | " +
          rate(t.paper_place_successes, t.paper_place_trials) + " |\n\n";
+  if (t.pick_cases_without_plan + t.place_cases_without_plan > 0) {
+    out += "Without a plan, so not in the simulation's rates: " + std::to_string(t.pick_cases_without_plan) +
+           " picking and " + std::to_string(t.place_cases_without_plan) + " placing cases (the paper's column counts them).\n\n";
+  }
   out += "| case | task | surface | paper | simulation | failures | planner | plan |\n|---|---|---|---|---|---|---|---|\n";
   for (const SimulationRow& r : rows) {
     const std::string paper = r.paper ? std::to_string(r.paper->successes) + "/" + std::to_string(r.paper->trials) +

@@ -191,6 +191,8 @@ TEST_CASE("suite reports: totals, CSV, Markdown and SVG agree with the rows", "[
   CHECK(t.place_trials == 10);
   CHECK(t.paper_pick_trials == 10);
   CHECK(t.paper_pick_successes == 8);
+  CHECK(t.pick_cases_without_plan == 1);  // c_pick: counted apart, not as trials
+  CHECK(t.place_cases_without_plan == 0);
 
   const std::string csv = SimulationCsv(rows);
   std::istringstream lines(csv);
@@ -206,6 +208,7 @@ TEST_CASE("suite reports: totals, CSV, Markdown and SVG agree with the rows", "[
   const std::string md = SimulationMarkdown(rows, "t", "settings");
   CHECK(md.find("| picking | 90.0 % (9/10) | 80.0 % (8/10) |") != std::string::npos);
   CHECK(md.find("| placing | 100.0 % (10/10) | - |") != std::string::npos);
+  CHECK(md.find("not in the simulation's rates: 1 picking and 0 placing cases") != std::string::npos);
 
   const std::string svg = SimulationSvg(rows, "t & <u>");
   CHECK(svg.find("t &amp; &lt;u&gt;") != std::string::npos);

@@ -41,6 +41,7 @@ struct SimulationRow {
 struct SimulationTotals {
   int pick_trials = 0, pick_successes = 0, place_trials = 0, place_successes = 0;
   int paper_pick_trials = 0, paper_pick_successes = 0, paper_place_trials = 0, paper_place_successes = 0;
+  int pick_cases_without_plan = 0, place_cases_without_plan = 0;  ///< not in the trial counts above
 };
 SimulationTotals TotalsOf(const std::vector<SimulationRow>& rows);
 
