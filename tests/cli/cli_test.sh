@@ -152,6 +152,14 @@ expect 0 "" -- simulate --suite "$tmp/two.yaml" --screen 1 --trials 1 --noise no
 grep -Eq '^beverage_container,pick,rubber,,,,,solved,(ompl:RRT|analytic),1,' "$tmp/sim_screen/two_simulation.csv" \
   || { echo "FAIL: screened suite CSV row"; cat "$tmp/sim_screen/two_simulation.csv"; failures=$((failures + 1)); }
 expect 64 "screen" -- simulate "$tmp/sim_plan.json" --screen 2
+# The grip force bound: the container's only lifts need 8.9 N between the fingers.
+expect 0 "" -- plan data/objects/beverage_container.yaml --delta 0.059 --surface rubber --max-grip-force 20
+expect 1 "" -- plan data/objects/beverage_container.yaml --delta 0.059 --surface rubber --max-grip-force 5
+expect 65 "max-grip-force" -- plan data/objects/beverage_container.yaml --delta 0.059 --max-grip-force 0
+expect 64 "max-grip-force" -- simulate "$tmp/sim_plan.json" --max-grip-force 5
+expect 0 "" -- simulate --suite "$tmp/one.yaml" --noise none --max-grip-force 5 -o "$tmp/sim_grip"
+grep -q 'not in the simulation.s rates: 1 picking and 0 placing cases' "$tmp/sim_grip/one_simulation.md" \
+  || { echo "FAIL: the suite report does not count the case without a plan"; failures=$((failures + 1)); }
 
 # Bad inputs: tests/cli/bad_inputs.txt lists FILE CODE KEYWORD per line.
 while read -r file code keyword; do
