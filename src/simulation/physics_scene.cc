@@ -24,7 +24,14 @@ std::mutex& LoaderMutex() {
   return mutex;
 }
 
+// MuJoCo's default warning handler prints to stdout and appends to MUJOCO_LOG.TXT in
+// the working directory. Its warnings are also counted in mjData::warning, which
+// PhysicsScene::Step checks and turns into an error, so the handler stays silent.
+void SilentWarning(const char* /*message*/) {}
+
 mjModel* LoadFromMemory(const std::string& xml) {
+  static std::once_flag silence;
+  std::call_once(silence, [] { mju_user_warning = SilentWarning; });
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
   const char* name = "tippick_scene.xml";
