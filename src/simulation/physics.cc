@@ -35,18 +35,90 @@ const PlanContact* FindContact(const Waypoint& w, const std::string& with) {
   return nullptr;
 }
 
+// Signed distance of a world point from the object's boundary at `pose`: < 0 inside.
+double SignedDistance(const Polygon& polygon, const Vec3& pose, const Vec2& p_W) {
+  const Vec2 p_B = Rotate(-pose.z(), Vec2(p_W - pose.head<2>()));
+  const double d = polygon.BoundaryDistance(p_B);
+  return polygon.ContainsStrictly(p_B) ? -d : d;
+}
+
+// The smallest turn of finger 2 about finger 1 (landed `offset` away) that puts its
+// contact point on the boundary, searched in 0.1 mrad steps either way up to 0.05 rad (3 deg)
+// and then bisected; nothing when there is none. A larger turn would be another grasp,
+// not the planned one placed a little off.
+std::optional<double> TouchingTurn(const Plan& plan, const Polygon& polygon, const Vec2& offset) {
+  const Waypoint& w = plan.waypoints.front();
+  const Vec2 f1 = w.fingers[0] + offset;
+  const Vec2 arm = w.fingers[1] - w.fingers[0];
+  const auto inside = [&](double turn) { return SignedDistance(polygon, w.object_pose, f1 + Rotate(turn, arm)) < 0; };
+  if (std::abs(SignedDistance(polygon, w.object_pose, f1 + arm)) < 1e-12) return 0.0;
+  const double step = 1e-4;
+  for (int k = 1; k * step <= 0.05; ++k) {
+    for (const double sign : {1.0, -1.0}) {
+      double a = sign * (k - 1) * step, b = sign * k * step;
+      if (inside(a) == inside(b)) continue;
+      for (int it = 0; it < 60; ++it) {
+        const double mid = (a + b) / 2;
+        (inside(mid) == inside(a) ? a : b) = mid;
+      }
+      return (a + b) / 2;
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+GuardedPlacement GuardedApproach(const Plan& plan, const Vec2& offset) {
+  // A place starts with the object already held: there is no approach to guard.
+  if (offset.isZero(0.0) || plan.waypoints.empty() || plan.task != "pick") return {offset, 0.0};
+  const Waypoint& w = plan.waypoints.front();
+  if (!FindContact(w, "finger1") || !FindContact(w, "finger2")) return {offset, 0.0};
+  const Polygon polygon(plan.polygon);
+  if (const std::optional<double> turn = TouchingTurn(plan, polygon, offset)) return {offset, *turn};
+  // Finger 2 clear of the object with no touch near: the fingers miss, as placed.
+  if (SignedDistance(polygon, w.object_pose, w.fingers[1] + offset) >= 0) return {offset, 0.0};
+  // No placement there touches without cutting into the object (a straddle on a
+  // taper, towards its wide end): the approach stops where the fingers still fit.
+  double fits = 0.0, cuts = 1.0;
+  for (int it = 0; it < 30; ++it) {
+    const double mid = (fits + cuts) / 2;
+    (TouchingTurn(plan, polygon, mid * offset) ? fits : cuts) = mid;
+  }
+  return {fits * offset, TouchingTurn(plan, polygon, fits * offset).value_or(0.0)};
+}
+
+namespace {
+
 // Finger centres along the plan: each finger's surface on its contact point, the
 // radius displacement blended over the stretches where the finger touches nothing.
+// Both fingers are moved by `offset`, and finger 2 is turned by `turn` about finger 1
+// (GuardedApproachTurn).
 std::vector<std::array<Vec2, 2>> FingerCentres(const Plan& plan, const Vec2& offset,
-                                               double clearance) {
+                                               double clearance, double turn) {
   const std::size_t n = plan.waypoints.size();
   std::vector<std::array<Vec2, 2>> centres(n);
   for (int i = 0; i < 2; ++i) {
     const std::string name = i == 0 ? "finger1" : "finger2";
+    // Finger 2's guarded turn holds while it stays on its first contact, fades out
+    // over the first stretch where it touches nothing (a regrasp's swing) and is gone
+    // from its next landing on: the plan's own landing.
+    std::vector<double> rotation(n, 0.0);
+    if (i == 1 && turn != 0.0) {
+      std::size_t k = 0;
+      while (k < n && FindContact(plan.waypoints[k], name)) rotation[k++] = turn;
+      std::size_t land = k;
+      while (land < n && !FindContact(plan.waypoints[land], name)) ++land;
+      if (land == n) {
+        for (; k < n; ++k) rotation[k] = turn;  // never lands again: keep the turn
+      } else if (k > 0) {
+        for (std::size_t j = k; j < land; ++j) rotation[j] = turn * double(land - j) / double(land - k + 1);
+      }
+    }
     std::vector<std::optional<Vec2>> shift(n);
     for (std::size_t k = 0; k < n; ++k)
       if (const PlanContact* c = FindContact(plan.waypoints[k], name))
-        shift[k] = -(plan.finger_radius + clearance) * c->normal.normalized();
+        shift[k] = -(plan.finger_radius + clearance) * Rotate(rotation[k], c->normal.normalized());
     for (std::size_t k = 0; k < n; ++k) {
       Vec2 s = Vec2::Zero();
       if (shift[k]) {
@@ -66,7 +138,9 @@ std::vector<std::array<Vec2, 2>> FingerCentres(const Plan& plan, const Vec2& off
           s = *shift[*after];
         }
       }
-      centres[k][static_cast<std::size_t>(i)] = plan.waypoints[k].fingers[static_cast<std::size_t>(i)] + s + offset;
+      const std::array<Vec2, 2>& f = plan.waypoints[k].fingers;
+      const Vec2 point = i == 0 ? f[0] : Vec2(f[0] + Rotate(rotation[k], Vec2(f[1] - f[0])));
+      centres[k][static_cast<std::size_t>(i)] = point + s + offset;
     }
   }
   return centres;
@@ -94,8 +168,8 @@ std::vector<int> GroundVertices(const Plan& plan, const Waypoint& w) {
 // The plan as a function of plan time: segment lookup and linear interpolation.
 class PlanTrack {
  public:
-  PlanTrack(const Plan& plan, const Vec2& finger_offset, double clearance)
-      : plan_(plan), centres_(FingerCentres(plan, finger_offset, clearance)) {
+  PlanTrack(const Plan& plan, const Vec2& finger_offset, double clearance, double turn)
+      : plan_(plan), centres_(FingerCentres(plan, finger_offset, clearance, turn)) {
     for (const Waypoint& w : plan.waypoints) ground_.push_back(GroundVertices(plan, w));
   }
   double start() const { return plan_.waypoints.front().t; }
@@ -173,7 +247,8 @@ SceneSpec SceneOfPlan(const Plan& plan, const PhysicalPerturbation& perturbation
   spec.mu_ground = plan.mu_ground * perturbation.mu_ground_scale;
   spec.mu_finger = plan.mu_finger * perturbation.mu_finger_scale;
   spec.finger_radius = plan.finger_radius;
-  const std::vector<std::array<Vec2, 2>> centres = FingerCentres(plan, perturbation.finger_offset, finger_clearance);
+  const GuardedPlacement placed = GuardedApproach(plan, perturbation.finger_offset);
+  const std::vector<std::array<Vec2, 2>> centres = FingerCentres(plan, placed.offset, finger_clearance, placed.turn);
   spec.fingers = {centres.front()[0], centres.front()[1]};
   spec.gravity = Vec2(0, -plan.gravity);
   return spec;
@@ -186,7 +261,8 @@ SimulationResult SimulatePlan(const Plan& plan, const SimulationSettings& settin
   if (!(settings.time_scale > 0) || !(settings.settle_time >= 0) || !(settings.hold_time >= 0))
     ThrowInvalidData("simulation: time scale must be positive, settle and hold times >= 0");
   PhysicsScene scene(spec, settings);
-  PlanTrack track(plan, perturbation.finger_offset, settings.finger_clearance);
+  const GuardedPlacement placed = GuardedApproach(plan, perturbation.finger_offset);
+  PlanTrack track(plan, placed.offset, settings.finger_clearance, placed.turn);
   const std::vector<Vec2> hull = ConvexHull(plan.polygon);
   const bool place = plan.task == "place";
 

@@ -77,6 +77,21 @@ SimulationResult SimulatePlan(const Plan& plan, const SimulationSettings& settin
                               const PhysicalPerturbation& perturbation = {},
                               std::vector<SimulationSample>* trace = nullptr);
 
+/// Where the guarded approach puts the fingers under a placement error
+/// (PhysicalPerturbation::finger_offset): finger 1 lands `offset` away along its face,
+/// and finger 2, which the rigid gripper holds delta away, turns about finger 1 until
+/// it touches the object (the paper's first regrasp runs until its contact guard A0),
+/// so the error makes neither an interference nor a gap. Where no placement touches
+/// without cutting into the object (a straddle on a taper, towards its wide end), the
+/// approach stops where the fingers still fit: the offset is shortened to that.
+struct GuardedPlacement {
+  Vec2 offset = Vec2::Zero();  ///< both fingers' displacement, m
+  double turn = 0.0;           ///< finger 2's turn about finger 1, rad (CCW +), for the whole replay
+};
+/// The placement; {offset, 0} without an offset, for a place (it starts held, with no
+/// approach), or when the first waypoint does not touch with both fingers.
+GuardedPlacement GuardedApproach(const Plan& plan, const Vec2& offset);
+
 /// The scene SimulatePlan builds for a plan at waypoint 0 (for inspection and tests).
 SceneSpec SceneOfPlan(const Plan& plan, const PhysicalPerturbation& perturbation = {},
                       double finger_clearance = 0.0);
