@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 #include <sstream>
+#include <utility>
 
 #include "tippick/errors.h"
 #include "tippick/geometry/polygon.h"
@@ -168,8 +169,8 @@ std::vector<int> GroundVertices(const Plan& plan, const Waypoint& w) {
 // The plan as a function of plan time: segment lookup and linear interpolation.
 class PlanTrack {
  public:
-  PlanTrack(const Plan& plan, const Vec2& finger_offset, double clearance, double turn)
-      : plan_(plan), centres_(FingerCentres(plan, finger_offset, clearance, turn)) {
+  PlanTrack(const Plan& plan, std::vector<std::array<Vec2, 2>> centres)
+      : plan_(plan), centres_(std::move(centres)) {
     for (const Waypoint& w : plan.waypoints) ground_.push_back(GroundVertices(plan, w));
   }
   double start() const { return plan_.waypoints.front().t; }
@@ -232,8 +233,19 @@ const char* FailureReasonName(FailureReason reason) {
   return "unknown";
 }
 
-SceneSpec SceneOfPlan(const Plan& plan, const PhysicalPerturbation& perturbation,
-                      double finger_clearance) {
+namespace {
+
+// The fingers' path of a replay: the guarded placement, then the centres.
+std::vector<std::array<Vec2, 2>> ReplayCentres(const Plan& plan, const PhysicalPerturbation& perturbation,
+                                               double finger_clearance) {
+  if (plan.waypoints.empty()) return {};
+  const GuardedPlacement placed = GuardedApproach(plan, perturbation.finger_offset);
+  return FingerCentres(plan, placed.offset, finger_clearance, placed.turn);
+}
+
+// SceneOfPlan with the replay's finger centres already known.
+SceneSpec SceneWithCentres(const Plan& plan, const PhysicalPerturbation& perturbation,
+                           const std::vector<std::array<Vec2, 2>>& centres) {
   if (plan.status != "solved" || plan.waypoints.empty())
     ThrowInvalidData("simulation: the plan is not solved or has no waypoints");
   if (!(perturbation.mass_scale > 0) || !(perturbation.mu_ground_scale >= 0) ||
@@ -247,22 +259,26 @@ SceneSpec SceneOfPlan(const Plan& plan, const PhysicalPerturbation& perturbation
   spec.mu_ground = plan.mu_ground * perturbation.mu_ground_scale;
   spec.mu_finger = plan.mu_finger * perturbation.mu_finger_scale;
   spec.finger_radius = plan.finger_radius;
-  const GuardedPlacement placed = GuardedApproach(plan, perturbation.finger_offset);
-  const std::vector<std::array<Vec2, 2>> centres = FingerCentres(plan, placed.offset, finger_clearance, placed.turn);
   spec.fingers = {centres.front()[0], centres.front()[1]};
   spec.gravity = Vec2(0, -plan.gravity);
   return spec;
 }
 
+}  // namespace
+
+SceneSpec SceneOfPlan(const Plan& plan, const PhysicalPerturbation& perturbation, double finger_clearance) {
+  return SceneWithCentres(plan, perturbation, ReplayCentres(plan, perturbation, finger_clearance));
+}
+
 SimulationResult SimulatePlan(const Plan& plan, const SimulationSettings& settings,
                               const PhysicalPerturbation& perturbation,
                               std::vector<SimulationSample>* trace) {
-  const SceneSpec spec = SceneOfPlan(plan, perturbation, settings.finger_clearance);
+  std::vector<std::array<Vec2, 2>> centres = ReplayCentres(plan, perturbation, settings.finger_clearance);
+  const SceneSpec spec = SceneWithCentres(plan, perturbation, centres);
   if (!(settings.time_scale > 0) || !(settings.settle_time >= 0) || !(settings.hold_time >= 0))
     ThrowInvalidData("simulation: time scale must be positive, settle and hold times >= 0");
   PhysicsScene scene(spec, settings);
-  const GuardedPlacement placed = GuardedApproach(plan, perturbation.finger_offset);
-  PlanTrack track(plan, placed.offset, settings.finger_clearance, placed.turn);
+  PlanTrack track(plan, std::move(centres));
   const std::vector<Vec2> hull = ConvexHull(plan.polygon);
   const bool place = plan.task == "place";
 
