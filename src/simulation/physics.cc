@@ -18,7 +18,6 @@ struct Pose2 {
   double theta = 0;
   Vec2 Apply(const Vec2& p) const { return Rotate(theta, p) + t; }
   Pose2 Inverse() const { return {-Rotate(-theta, t), -theta}; }
-  Pose2 Then(const Pose2& b) const { return {Apply(b.t), theta + b.theta}; }  // this * b
 };
 
 Pose2 PoseOf(const Vec3& p) { return {p.head<2>(), p.z()}; }
@@ -94,7 +93,7 @@ namespace {
 // Finger centres along the plan: each finger's surface on its contact point, the
 // radius displacement blended over the stretches where the finger touches nothing.
 // Both fingers are moved by `offset`, and finger 2 is turned by `turn` about finger 1
-// (GuardedApproachTurn).
+// (GuardedApproach).
 std::vector<std::array<Vec2, 2>> FingerCentres(const Plan& plan, const Vec2& offset,
                                                double clearance, double turn) {
   const std::size_t n = plan.waypoints.size();
