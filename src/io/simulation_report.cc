@@ -7,10 +7,13 @@
 #include <sstream>
 
 #include "io/yaml_field.h"
+#include "io/xml_text.h"
 #include "tippick/errors.h"
 
 namespace tippick {
 namespace {
+
+using io::XmlEscape;
 
 constexpr std::uintmax_t kMaxTableBytes = 1 << 20;
 
@@ -50,20 +53,6 @@ std::string Failures(const SimulationRow& row) {
   for (const auto& [reason, count] : row.failures) {
     if (!out.empty()) out += ';';
     out += reason + ":" + std::to_string(count);
-  }
-  return out;
-}
-
-std::string XmlEscape(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
   }
   return out;
 }

@@ -9,10 +9,13 @@
 #include <string>
 #include <vector>
 
+#include "io/xml_text.h"
 #include "tippick/errors.h"
 
 namespace tippick {
 namespace {
+
+using io::XmlEscape;
 
 // Page layout, px. Fixed so every rendering of one plan is laid out the same way.
 constexpr double kPad = 18.0;                 // drawing to panel border
@@ -46,34 +49,6 @@ std::string Num(double v, int decimals = 2) {
   }
   if (s == "-0") s = "0";
   return s;
-}
-
-std::string Escape(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        // XML 1.0 forbids most control characters even when escaped.
-        if (static_cast<unsigned char>(c) >= 0x20 || c == '\t') out += c;
-    }
-  }
-  return out;
 }
 
 // Breaks text at spaces into lines of at most `width` characters (longer words stay whole).
@@ -220,7 +195,7 @@ std::string StepCaption(const Plan& plan, int step) {
 void Text(std::ostringstream& out, const Vec2& at, const std::string& text, double size,
           const char* extra = "") {
   out << "<text x=\"" << Num(at.x()) << "\" y=\"" << Num(at.y()) << "\" font-size=\"" << Num(size)
-      << "\"" << extra << ">" << Escape(text) << "</text>\n";
+      << "\"" << extra << ">" << XmlEscape(text) << "</text>\n";
 }
 
 // Arrow from a to b in px, head drawn as a polygon (markers render unevenly across viewers).
@@ -246,7 +221,7 @@ void Cone(std::ostringstream& out, const View& view, const PlanContact& c, doubl
   const double half = std::atan(std::max(c.mu, 0.0));
   const Vec2 apex = view.Px(c.point);
   const Vec2 tip = view.Px(c.point + length * c.normal);
-  out << "<g class=\"cone\" data-with=\"" << Escape(c.with) << "\">";
+  out << "<g class=\"cone\" data-with=\"" << XmlEscape(c.with) << "\">";
   if (half > 1e-6) {
     const Vec2 a = view.Px(c.point + length * Rotate(half, c.normal));
     const Vec2 b = view.Px(c.point + length * Rotate(-half, c.normal));
