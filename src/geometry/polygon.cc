@@ -144,6 +144,23 @@ double Polygon::BoundaryDistance(const Vec2& p) const {
   return best;
 }
 
+Vec2 Polygon::ClosestBoundaryPoint(const Vec2& p) const {
+  Vec2 best = vertex(0);
+  double best_d = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < size(); ++i) {
+    const Vec2 a = vertex(i), d = vertex(i + 1) - a;
+    const double len2 = d.squaredNorm();
+    const double t = len2 > 0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+    const Vec2 q = a + t * d;
+    const double dist = (p - q).norm();
+    if (dist < best_d) {
+      best_d = dist;
+      best = q;
+    }
+  }
+  return best;
+}
+
 bool Polygon::BoundaryFartherThan(const Vec2& p, double distance) const {
   // BoundaryDistance is the smallest edge distance that is not NaN (std::min drops
   // NaN), or infinity; it exceeds `distance` exactly when no edge distance is

@@ -90,13 +90,26 @@ GuardedPlacement GuardedApproach(const Plan& plan, const Vec2& offset) {
 
 namespace {
 
-// Finger centres along the plan: each finger's surface on its contact point, the
-// radius displacement blended over the stretches where the finger touches nothing.
+// For a point finger outside the object but within 1 mm of it, the unit direction
+// from the nearest boundary point to it; nothing otherwise.
+std::optional<Vec2> JustOff(const Polygon& polygon, const Waypoint& w, const Vec2& p_W) {
+  const Vec2 p_B = Rotate(-w.object_pose.z(), Vec2(p_W - w.object_pose.head<2>()));
+  if (polygon.ContainsStrictly(p_B, 0.0)) return std::nullopt;
+  const Vec2 d = p_B - polygon.ClosestBoundaryPoint(p_B);
+  const double gap = d.norm();
+  if (!(gap > 1e-7 && gap < 1e-3)) return std::nullopt;
+  return Rotate(w.object_pose.z(), Vec2(d / gap));
+}
+
+// Finger centres along the plan: each finger's surface on its contact point, or the
+// plan's gap off the object for a finger standing just off it; the radius
+// displacement blended over the stretches where the finger is away from the object.
 // Both fingers are moved by `offset`, and finger 2 is turned by `turn` about finger 1
 // (GuardedApproach).
 std::vector<std::array<Vec2, 2>> FingerCentres(const Plan& plan, const Vec2& offset,
                                                double clearance, double turn) {
   const std::size_t n = plan.waypoints.size();
+  const Polygon polygon(plan.polygon);
   std::vector<std::array<Vec2, 2>> centres(n);
   for (int i = 0; i < 2; ++i) {
     const std::string name = i == 0 ? "finger1" : "finger2";
@@ -116,9 +129,16 @@ std::vector<std::array<Vec2, 2>> FingerCentres(const Plan& plan, const Vec2& off
       }
     }
     std::vector<std::optional<Vec2>> shift(n);
-    for (std::size_t k = 0; k < n; ++k)
-      if (const PlanContact* c = FindContact(plan.waypoints[k], name))
+    for (std::size_t k = 0; k < n; ++k) {
+      const Waypoint& w = plan.waypoints[k];
+      if (const PlanContact* c = FindContact(w, name)) {
         shift[k] = -(plan.finger_radius + clearance) * Rotate(rotation[k], c->normal.normalized());
+      } else if (const std::optional<Vec2> away = JustOff(polygon, w, w.fingers[static_cast<std::size_t>(i)])) {
+        // A finger standing just off the object (a tip's idle finger): its surface
+        // keeps that gap, as the plan's point finger does.
+        shift[k] = (plan.finger_radius + clearance) * *away;
+      }
+    }
     for (std::size_t k = 0; k < n; ++k) {
       Vec2 s = Vec2::Zero();
       if (shift[k]) {

@@ -41,6 +41,8 @@ class Polygon {
   bool ContainsStrictly(const Vec2& p, double tol = 1e-12) const;
   /// Distance from p to the boundary.
   double BoundaryDistance(const Vec2& p) const;
+  /// The boundary point nearest p (the first edge's, on a tie).
+  Vec2 ClosestBoundaryPoint(const Vec2& p) const;
   /// Same as BoundaryDistance(p) > distance, but stops at the first edge within
   /// distance and skips edges whose bounding box is provably farther.
   bool BoundaryFartherThan(const Vec2& p, double distance) const;
