@@ -30,6 +30,7 @@ struct PlanOptions {
   std::optional<double> mu_finger;
   double finger_radius = 0.004;
   std::optional<double> max_grip_force;
+  double tip_clearance = AnalyticPlannerOptions{}.tip_clearance;
   std::optional<int> rest_edge;
   std::string planner = "analytic";
   double time_limit = 10.0;
@@ -74,6 +75,9 @@ int RunPlan(const PlanOptions& o) {
   CheckCoefficient(o.mu_ground, "--mu-ground");
   CheckCoefficient(o.mu_finger, "--mu-finger");
   if (o.max_grip_force && !(*o.max_grip_force > 0.0)) ThrowInvalidData("--max-grip-force must be a force > 0 N");
+  if (!(std::isfinite(o.tip_clearance) && o.tip_clearance >= 0.0 && o.tip_clearance <= 0.005)) {
+    ThrowInvalidData("--tip-clearance must be a distance from 0 to 0.005 m");
+  }
   const SurfaceTable surfaces = BundledSurfaces();
   const ObjectModel object = ReadObjectFile(o.object_path, surfaces);
 
@@ -97,7 +101,9 @@ int RunPlan(const PlanOptions& o) {
   AnalyticPlanInfo info;
   Plan plan;
   if (analytic) {
-    plan = PlanAnalytic(problem, AnalyticPlannerOptions{}, &info);
+    AnalyticPlannerOptions options;
+    options.tip_clearance = o.tip_clearance;
+    plan = PlanAnalytic(problem, options, &info);
     plan.seed = o.seed.value_or(0);
     if (problem.arm && plan.status == "solved") {
       // The paper's procedure assumes an arm that takes any finger pose; say why this
@@ -160,6 +166,9 @@ void RegisterPlan(CLI::App& app, int& exit_code) {
   c->add_option("--max-grip-force", o->max_grip_force,
                 "lift only where the fingers need at most this total normal force to hold the object, N "
                 "(default: no bound)");
+  c->add_option("--tip-clearance", o->tip_clearance,
+                "analytic planner: while tipping, the finger the object does not need stands this far off "
+                "its face, m (default 0.0002; 0: both fingers on the object)");
   c->add_option("--rest-edge", o->rest_edge, "resting edge at the start (see inspect)");
   c->add_option("--planner", o->planner, "planner name (see --list-planners)");
   c->add_option("--time", o->time_limit, "planning time limit of an OMPL planner, s (default 10; the search stops at its first plan)");

@@ -86,7 +86,7 @@ struct Criteria {
 };
 
 /// Which contacts act at a waypoint.
-enum class Phase { kTip, kSwing, kSwingEnd, kLift, kReleased };
+enum class Phase { kApproach, kTip, kSwing, kSwingEnd, kLift, kReleased };
 
 /// One run of the counter-clockwise procedure from one grasp.
 class Procedure {
@@ -101,7 +101,8 @@ class Procedure {
       return "a finger would start under the resting object or within its radius of the ground";
     }
     AddStep(Step("approach"));
-    Record(Phase::kTip);
+    Record(Phase::kApproach);
+    StandOff();
     bool new_tip_step = true;
     double turned = 0.0;
     const double alpha = c_.lift_tilt;
@@ -151,9 +152,32 @@ class Procedure {
         AddStep(tip);
         new_tip_step = false;
       }
+      if (!StandoffHolds(next)) {
+        // The other finger takes over where it can hold alone before the object moves
+        // on: the two touch it together only while it stands still. That is here, or
+        // where the holder gives out on the way to `next` (the CoM crossing the pivot,
+        // where the ground nearly holds the object alone).
+        const int before = holder_;
+        if (before >= 0 && HolderMargin(1 - before, pose_) < -kMarginTol) {
+          double lo = 0.0, hi = phi;
+          for (int it = 0; it < 40; ++it) {
+            const double mid = 0.5 * (lo + hi);
+            (StandoffHolds(RotatedAbout(pivot_W, mid)) ? lo : hi) = mid;
+          }
+          const Vec3 last = RotatedAbout(pivot_W, lo);
+          if (lo > 1e-9 && HolderMargin(1 - before, last) >= -kMarginTol) {
+            pose_ = last;  // `next` is still the rotation by phi from where this increment began
+            Record(Phase::kTip);
+          }
+        }
+        StandBack();
+        StandOff(1 - before);
+        if (!StandoffHolds(next)) StandBack();
+      }
       pose_ = next;
       turned += phi;
       Record(Phase::kTip);
+      StandOff();
       if (switching) {
         pivot_ = landing;
         new_tip_step = true;
@@ -406,17 +430,24 @@ class Procedure {
 
   // Swings finger 2 about finger 1 to `landing`, recording the waypoints.
   void Swing(const Landing& landing) {
+    // Finger 2 standing off about finger 1 is already on its way out: the swing goes
+    // on from there. Otherwise both fingers touch first.
+    const double done = holder_ == 0 && turn_ * landing.swing > 0 ? turn_ : 0.0;
+    if (done == 0.0) StandBack();
+    holder_ = -1;
+    turn_ = 0.0;
     const Vec2 c = f1_.p_B;
-    const double start = Angle(f2_.p_B - c);
+    const double start = Angle(f2_.p_B - c) + done;
+    const double swing = landing.swing - done;
     PlanStep regrasp = Step("regrasp");
     regrasp.about = "finger1";
     regrasp.from_edge = f2_.edge;
     regrasp.to_edge = landing.finger.edge;
     AddStep(regrasp);
     const double per = std::min(s_.options.max_rotation, s_.options.max_travel / s_.delta);
-    const int n = std::max(1, static_cast<int>(std::ceil(std::abs(landing.swing) / per)));
+    const int n = std::max(1, static_cast<int>(std::ceil(std::abs(swing) / per)));
     for (int k = 1; k <= n; ++k) {
-      const double a = start + landing.swing * k / n;
+      const double a = start + swing * k / n;
       if (k == n) {
         f2_ = landing.finger;  // lands exactly on the boundary point, with its edge
       } else {
@@ -451,6 +482,7 @@ class Procedure {
       }
       if (!found) return false;
     }
+    StandBack();
     AddStep(Step("lift"));
     double lowest = INFINITY;
     for (const Vec2& v : VerticesW(pose_)) lowest = std::min(lowest, v.y());
@@ -466,11 +498,107 @@ class Procedure {
 
   void AddStep(const PlanStep& step) { steps.push_back(step); }
 
+  // --- the idle finger standing off while tipping (AnalyticPlannerOptions::tip_clearance)
+
+  bool StandsOff() const { return c_.squeeze_free && s_.options.tip_clearance > 0; }
+
+  // Ground and finger i (0 or 1) alone hold the object at `pose`: the margin, or -inf.
+  double HolderMargin(int i, const Vec3& pose) {
+    if (FingerBelowClearance(i == 0 ? f1_ : f2_, pose)) return -INFINITY;
+    std::vector<Contact> contacts = GroundContacts(pose);
+    contacts.push_back(FingerContact(i == 0 ? f1_ : f2_, pose, s_.mu_finger));
+    return CheckEquilibrium(contacts, s_.mass, ToWorld(pose, s_.com_B), s_.gravity).margin;
+  }
+
+  // Where the idle finger stands at `pose` with the gripper turned by `turn` about the
+  // holding finger.
+  Vec2 IdleAt(int holder, double turn, const Vec3& pose) const {
+    const Vec2 h = FingerW(holder == 0 ? f1_ : f2_, pose);
+    const Vec2 q = FingerW(holder == 0 ? f2_ : f1_, pose);
+    return h + Rotate(turn, Vec2(q - h));
+  }
+
+  // The gripper's turn about `holder` that puts the idle finger 1 to 2 clearances off
+  // the object (secant steps on the distance), away from it. Nothing when the finger
+  // line is within 3 degrees of the idle face's normal (turning barely moves the
+  // finger off), the turn would exceed 5 degrees, or the finger would come within its
+  // radius of the ground.
+  std::optional<double> IdleTurn(int holder, const Vec3& pose) const {
+    const double clearance = s_.options.tip_clearance;
+    const Vec2 h = FingerW(holder == 0 ? f1_ : f2_, pose);
+    const Finger& idle = holder == 0 ? f2_ : f1_;
+    const double rate = Cross(FingerW(idle, pose) - h, -NormalW(idle, pose));  // d(distance)/d(turn)
+    if (std::abs(rate) < std::sin(3 * kPi / 180) * s_.delta) return std::nullopt;
+    const auto off_by = [&](double turn) {
+      const Vec2 p_B = Rotate(-pose.z(), Vec2(IdleAt(holder, turn, pose) - pose.head<2>()));
+      const double d = s_.polygon.BoundaryDistance(p_B);
+      return s_.polygon.ContainsStrictly(p_B, 0.0) ? -d : d;
+    };
+    double turn = clearance / rate;
+    double d = off_by(turn);
+    for (int it = 0; it < 8 && !(d >= clearance && d <= 2 * clearance); ++it) {
+      if (!(d > 0)) return std::nullopt;
+      turn *= 1.5 * clearance / d;
+      d = off_by(turn);
+    }
+    if (!(d >= clearance && d <= 2 * clearance) || std::abs(turn) > 5 * kPi / 180) return std::nullopt;
+    if (IdleAt(holder, turn, pose).y() < s_.finger_radius) return std::nullopt;
+    return turn;
+  }
+
+  // Turns the gripper about the holder from turn_ to `to` with the object still,
+  // recording waypoints at most max_travel of finger travel apart.
+  void TurnIdle(double to) {
+    const double from = turn_;
+    const int n = static_cast<int>(std::ceil(std::abs(to - from) * s_.delta / s_.options.max_travel));
+    for (int k = 1; k <= n; ++k) {
+      turn_ = k == n ? to : from + (to - from) * k / n;
+      Record(Phase::kTip);
+    }
+    turn_ = to;
+  }
+
+  // After a tip waypoint: with both fingers on the object, the finger the object needs
+  // least (the other holds it with the larger margin) stands off.
+  // With `holder` >= 0, only that finger may hold.
+  void StandOff(int holder = -1) {
+    if (!StandsOff() || holder_ >= 0) return;
+    const double m0 = holder == 1 ? -INFINITY : HolderMargin(0, pose_);
+    const double m1 = holder == 0 ? -INFINITY : HolderMargin(1, pose_);
+    if (!(std::max(m0, m1) >= -kMarginTol)) return;
+    holder = m1 > m0 ? 1 : 0;
+    if (const std::optional<double> turn = IdleTurn(holder, pose_)) {
+      holder_ = holder;
+      TurnIdle(*turn);
+    }
+  }
+
+  // Both fingers back on the object, at the current pose.
+  void StandBack() {
+    if (holder_ < 0) return;
+    TurnIdle(0.0);
+    holder_ = -1;
+  }
+
+  // The standoff can go on to `next`: the holder still holds there alone and the idle
+  // finger stays clear of the ground.
+  bool StandoffHolds(const Vec3& next) {
+    if (holder_ < 0) return true;
+    return HolderMargin(holder_, next) >= -kMarginTol && IdleAt(holder_, turn_, next).y() >= s_.finger_radius;
+  }
+
   void Record(Phase phase) {
     Waypoint w;
     w.step = static_cast<int>(steps.size()) - 1;
     w.object_pose = pose_;
     w.fingers = {FingerW(f1_, pose_), FingerW(f2_, pose_)};
+    bool touching[2] = {phase != Phase::kReleased,
+                        phase == Phase::kApproach || phase == Phase::kTip || phase == Phase::kSwingEnd ||
+                            phase == Phase::kLift};
+    if (phase == Phase::kTip && holder_ >= 0 && turn_ != 0.0) {  // the idle finger stands off
+      w.fingers[static_cast<std::size_t>(1 - holder_)] = IdleAt(holder_, turn_, pose_);
+      touching[1 - holder_] = false;
+    }
     // Fail fast on a bare table: a gripper body in the ground dooms the run (every
     // plan is checked again in the real world when it is finished; with obstacles
     // only then, so that a reason names the obstacle in the way first).
@@ -492,10 +620,10 @@ class Procedure {
         w.contacts.push_back(PlanContact{"ground", c.p_W, c.n_W, c.mu});
       }
     }
-    if (phase != Phase::kReleased) {
+    if (touching[0]) {
       w.contacts.push_back(PlanContact{"finger1", w.fingers[0], NormalW(f1_, pose_), s_.mu_finger});
     }
-    if (phase == Phase::kTip || phase == Phase::kSwingEnd || phase == Phase::kLift) {
+    if (touching[1]) {
       w.contacts.push_back(PlanContact{"finger2", w.fingers[1], NormalW(f2_, pose_), s_.mu_finger});
     }
     if (!waypoints.empty()) {
@@ -513,6 +641,8 @@ class Procedure {
   int pivot_;
   Finger f1_, f2_;
   Criteria c_;
+  int holder_ = -1;    // while tipping, the finger holding the object alone (0, 1); -1: both touch
+  double turn_ = 0.0;  // the gripper's turn about holder_ that stands the other finger off, rad
   std::optional<std::string> ground_hit_;  // set by Record when the gripper body is in the ground
   // VerticesW's last answer and its pose.
   mutable std::vector<Vec2> vertices_W_;

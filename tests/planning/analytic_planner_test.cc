@@ -65,6 +65,72 @@ TEST_CASE("the beverage container: tip, regrasp, lift; dense and verified", "[pl
   }
 }
 
+// Signed distance of a world point from the object at a waypoint: < 0 inside.
+double DistanceFromObject(const Plan& plan, const Waypoint& w, const Vec2& p_W) {
+  const Polygon polygon(plan.polygon);
+  const Vec2 p_B = Rotate(-w.object_pose.z(), Vec2(p_W - w.object_pose.head<2>()));
+  const double d = polygon.BoundaryDistance(p_B);
+  return polygon.ContainsStrictly(p_B, 0.0) ? -d : d;
+}
+
+bool Lists(const Waypoint& w, const std::string& with) {
+  for (const PlanContact& c : w.contacts)
+    if (c.with == with) return true;
+  return false;
+}
+
+TEST_CASE("while tipping, the finger the object does not need stands off its face", "[planner][standoff]") {
+  // The milk carton: parallel faces 70 mm apart, fingers 70.5 mm apart, so a pair on
+  // both faces sits on a chord and would wedge the carton between them.
+  const ObjectModel carton =
+      MakeObject("carton", {{0, 0}, {0.07, 0}, {0.07, 0.195}, {0.035, 0.23}, {0, 0.195}}, 0.08);
+  AnalyticPlannerOptions options;
+  AnalyticPlanInfo info;
+  const Plan plan = PlanAnalytic(MakeProblem(carton, 0.0705), options, &info);
+  REQUIRE(plan.status == "solved");
+  REQUIRE(info.squeeze_free);
+  CHECK(VerifyRoundTrip(plan).valid);
+  int standing_off = 0, tip_waypoints = 0;
+  for (std::size_t k = 0; k < plan.waypoints.size(); ++k) {
+    const Waypoint& w = plan.waypoints[k];
+    const std::string& kind = plan.steps[static_cast<std::size_t>(w.step)].kind;
+    if (kind != "tip" && kind != "approach") continue;
+    ++tip_waypoints;
+    for (int f = 0; f < 2; ++f) {
+      const std::string name = f == 0 ? "finger1" : "finger2";
+      if (Lists(w, name)) continue;
+      // Off the object (measured here by the polygon's own distance) by one to two
+      // clearances whenever the object has turned since the last waypoint (less only
+      // while the gripper turns it off or back with the object still), and the other
+      // finger holds it.
+      ++standing_off;
+      const double gap = DistanceFromObject(plan, w, w.fingers[static_cast<std::size_t>(f)]);
+      CHECK(gap > 0.0);
+      CHECK(gap <= 2 * options.tip_clearance * (1 + 1e-9));
+      const bool turned = k > 0 && std::abs(w.object_pose.z() - plan.waypoints[k - 1].object_pose.z()) > 1e-12;
+      if (turned) CHECK(gap >= options.tip_clearance * (1 - 1e-9));
+      CHECK(Lists(w, f == 0 ? "finger2" : "finger1"));
+    }
+    // The object never turns while both fingers touch it.
+    if (k > 0 && Lists(w, "finger1") && Lists(w, "finger2")) {
+      const Waypoint& before = plan.waypoints[k - 1];
+      if (Lists(before, "finger1") && Lists(before, "finger2")) {
+        CHECK(std::abs(w.object_pose.z() - before.object_pose.z()) < 1e-12);
+      }
+    }
+  }
+  CHECK(standing_off > tip_waypoints * 3 / 4);
+
+  // With no clearance both fingers stay on the object while it tips, as in the paper.
+  options.tip_clearance = 0.0;
+  const Plan touching = PlanAnalytic(MakeProblem(carton, 0.0705), options);
+  REQUIRE(touching.status == "solved");
+  for (const Waypoint& w : touching.waypoints) {
+    const std::string& kind = touching.steps[static_cast<std::size_t>(w.step)].kind;
+    if (kind == "tip" || kind == "approach") CHECK((Lists(w, "finger1") && Lists(w, "finger2")));
+  }
+}
+
 TEST_CASE("same problem, same plan file byte for byte (timing aside)", "[planner]") {
   Plan a = PlanAnalytic(MakeProblem(Container(), 0.06));
   Plan b = PlanAnalytic(MakeProblem(Container(), 0.06));

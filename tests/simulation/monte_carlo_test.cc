@@ -93,8 +93,9 @@ TEST_CASE("thread counts: 0 is one per core, clamped to the trials; negative is 
 }
 
 TEST_CASE("trials on several threads report exactly what one thread does", "[simulation][threads]") {
-  // The container pick at paper noise, seed 1: trials 0, 2 and 3 fail for three
-  // reasons at three times, so every field of a failure is compared.
+  // The container pick at paper noise, seed 1: trials 2 and 3 fail (each ends a
+  // little under 5 mm up, with its own height in the message), 0 and 1 succeed, so
+  // every field of a failure is compared.
   const Plan plan = test::BundledPlan("beverage_container", 0.059, "rubber");
   constexpr int kTrials = 4;
   const auto run = [&](int threads) {
@@ -114,8 +115,8 @@ TEST_CASE("trials on several threads report exactly what one thread does", "[sim
   const TrialsReport one = run(1);
   REQUIRE(one.trials == kTrials);
   REQUIRE(one.state_hashes.size() == kTrials);
-  CHECK(one.successes == 1);
-  CHECK(one.failures.size() == 3);
+  CHECK(one.successes == 2);
+  CHECK(one.failures.size() == 2);
   const auto same = [&](const TrialsReport& other) {
     CHECK(other.trials == one.trials);
     CHECK(other.successes == one.successes);

@@ -52,6 +52,27 @@ TEST_CASE("noise-free verified picks and places of bundled objects succeed", "[s
   }
 }
 
+TEST_CASE("cartons on a chord: both fingers on them wedge them, the idle finger standing off picks them",
+          "[simulation][standoff]") {
+  // Parallel faces a little narrower than the fingers are apart: a rigid pair on both
+  // faces sits on a chord 5 to 7 degrees off their normal and, tipped, wedges the carton
+  // until it slides (docs/simulation.md).
+  struct Case {
+    const char* object;
+    double delta;
+    const char* surface;
+  };
+  for (const Case c : {Case{"milk_carton", 0.0705, "rubber"}, Case{"potato_chip_carton", 0.0605, "rubber"}}) {
+    INFO(c.object << " on " << c.surface);
+    AnalyticPlannerOptions touching;
+    touching.tip_clearance = 0.0;
+    const SimulationResult wedged = SimulatePlan(BundledPlan(c.object, c.delta, c.surface, "pick", touching));
+    CHECK_FALSE(wedged.success);
+    CHECK(wedged.reason == FailureReason::kSlidAtPivot);
+    RequireSuccess(SimulatePlan(BundledPlan(c.object, c.delta, c.surface)));
+  }
+}
+
 TEST_CASE("slip is sliding at the contacts, not the object turning with a compliant gripper",
           "[simulation]") {
   // The steel bar's lift holds it across its 25.4 mm width, fingers 3.6 mm apart

@@ -60,6 +60,11 @@ struct AnalyticPlannerOptions {
   double lift_height = 0.010;                  ///< lowest vertex height after the lift, m
   bool try_ccw = true;                         ///< tip counter-clockwise (the paper's case)
   bool try_cw = true;                          ///< tip clockwise (its mirror)
+  /// While tipping, the finger the object does not need stands this far off its face,
+  /// m (the gripper turned about the holding finger); 0 keeps both on the object. Two
+  /// fingers on an object at a fixed distance overconstrain it, and a rigid pair on a
+  /// chord of parallel faces wedges it (docs/simulation.md).
+  double tip_clearance = 0.0002;
 };
 
 }  // namespace tippick
