@@ -518,32 +518,47 @@ class Procedure {
     return h + Rotate(turn, Vec2(q - h));
   }
 
-  // The gripper's turn about `holder` that puts the idle finger 1 to 2 clearances off
-  // the object (secant steps on the distance), away from it. Nothing when the finger
-  // line is within 3 degrees of the idle face's normal (turning barely moves the
-  // finger off), the turn would exceed 5 degrees, or the finger would come within its
-  // radius of the ground.
+  // The gripper's turn about `holder`, away from the object, that puts the idle finger
+  // tip_clearance off it (to 1.05 clearances; the smallest such turn up to 10 degrees,
+  // found on a 0.025 degree grid and bisected), or else as far off as such a turn gets
+  // it, if that is at least a quarter clearance (parallel faces less than a clearance
+  // narrower than delta: the finger line then ends on their normal). Nothing when the
+  // finger line is within 3 degrees of the idle face's normal (turning barely moves
+  // the finger off), or the finger would come within its radius of the ground.
   std::optional<double> IdleTurn(int holder, const Vec3& pose) const {
     const double clearance = s_.options.tip_clearance;
     const Vec2 h = FingerW(holder == 0 ? f1_ : f2_, pose);
     const Finger& idle = holder == 0 ? f2_ : f1_;
     const double rate = Cross(FingerW(idle, pose) - h, -NormalW(idle, pose));  // d(distance)/d(turn)
     if (std::abs(rate) < std::sin(3 * kPi / 180) * s_.delta) return std::nullopt;
+    const double away = rate > 0 ? 1.0 : -1.0;
     const auto off_by = [&](double turn) {
-      const Vec2 p_B = Rotate(-pose.z(), Vec2(IdleAt(holder, turn, pose) - pose.head<2>()));
+      const Vec2 p_B = Rotate(-pose.z(), Vec2(IdleAt(holder, away * turn, pose) - pose.head<2>()));
       const double d = s_.polygon.BoundaryDistance(p_B);
       return s_.polygon.ContainsStrictly(p_B, 0.0) ? -d : d;
     };
-    double turn = clearance / rate;
-    double d = off_by(turn);
-    for (int it = 0; it < 8 && !(d >= clearance && d <= 2 * clearance); ++it) {
-      if (!(d > 0)) return std::nullopt;
-      turn *= 1.5 * clearance / d;
-      d = off_by(turn);
+    constexpr int kSteps = 400;
+    const double step = 10 * kPi / 180 / kSteps;
+    std::optional<double> turn;
+    double best = 0.0, best_turn = 0.0;
+    for (int k = 1; k <= kSteps && !turn; ++k) {
+      const double d = off_by(k * step);
+      if (d > best) {
+        best = d;
+        best_turn = k * step;
+      }
+      if (d >= clearance) {
+        double lo = (k - 1) * step, hi = k * step;  // off_by(lo) < clearance <= off_by(hi)
+        for (int it = 0; it < 30 && off_by(hi) > 1.05 * clearance; ++it) {
+          const double mid = 0.5 * (lo + hi);
+          (off_by(mid) >= clearance ? hi : lo) = mid;
+        }
+        turn = hi;
+      }
     }
-    if (!(d >= clearance && d <= 2 * clearance) || std::abs(turn) > 5 * kPi / 180) return std::nullopt;
-    if (IdleAt(holder, turn, pose).y() < s_.finger_radius) return std::nullopt;
-    return turn;
+    if (!turn && best >= 0.25 * clearance) turn = best_turn;
+    if (!turn || IdleAt(holder, away * *turn, pose).y() < s_.finger_radius) return std::nullopt;
+    return away * *turn;
   }
 
   // Turns the gripper about the holder from turn_ to `to` with the object still,

@@ -156,6 +156,13 @@ expect 64 "screen" -- simulate "$tmp/sim_plan.json" --screen 2
 expect 0 "" -- plan data/objects/beverage_container.yaml --delta 0.059 --surface rubber --max-grip-force 20
 expect 1 "" -- plan data/objects/beverage_container.yaml --delta 0.059 --surface rubber --max-grip-force 5
 expect 65 "max-grip-force" -- plan data/objects/beverage_container.yaml --delta 0.059 --max-grip-force 0
+expect 65 "tip-clearance" -- plan data/objects/beverage_container.yaml --delta 0.059 --tip-clearance -0.001
+expect 65 "tip-clearance" -- plan data/objects/beverage_container.yaml --delta 0.059 --tip-clearance nan
+expect 0 "" -- plan data/objects/milk_carton.yaml --delta 0.0705 --surface rubber --tip-clearance 0 -o "$tmp/milk_touching.json"
+expect 0 "" -- plan data/objects/milk_carton.yaml --delta 0.0705 --surface rubber -o "$tmp/milk_standoff.json"
+# The standoff plan lists one finger at most tip waypoints, the touching plan both at every one.
+[ "$(grep -c '"finger2"' "$tmp/milk_touching.json")" -gt "$(grep -c '"finger2"' "$tmp/milk_standoff.json")" ] ||
+  { echo "FAIL: --tip-clearance 0 should keep finger 2 on the carton while it tips"; failures=$((failures + 1)); }
 expect 64 "max-grip-force" -- simulate "$tmp/sim_plan.json" --max-grip-force 5
 expect 0 "" -- simulate --suite "$tmp/one.yaml" --noise none --max-grip-force 5 -o "$tmp/sim_grip"
 grep -q 'not in the simulation.s rates: 1 picking and 0 placing cases' "$tmp/sim_grip/one_simulation.md" \
