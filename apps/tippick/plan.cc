@@ -31,6 +31,7 @@ struct PlanOptions {
   double finger_radius = 0.004;
   std::optional<double> max_grip_force;
   double tip_clearance = AnalyticPlannerOptions{}.tip_clearance;
+  double lift_height = AnalyticPlannerOptions{}.lift_height;
   std::optional<int> rest_edge;
   std::string planner = "analytic";
   double time_limit = 10.0;
@@ -78,6 +79,9 @@ int RunPlan(const PlanOptions& o) {
   if (!(std::isfinite(o.tip_clearance) && o.tip_clearance >= 0.0 && o.tip_clearance <= 0.005)) {
     ThrowInvalidData("--tip-clearance must be a distance from 0 to 0.005 m");
   }
+  if (!(std::isfinite(o.lift_height) && o.lift_height >= 0.005 && o.lift_height <= 1.0)) {
+    ThrowInvalidData("--lift-height must be a height from 0.005 to 1 m");
+  }
   const SurfaceTable surfaces = BundledSurfaces();
   const ObjectModel object = ReadObjectFile(o.object_path, surfaces);
 
@@ -103,6 +107,7 @@ int RunPlan(const PlanOptions& o) {
   if (analytic) {
     AnalyticPlannerOptions options;
     options.tip_clearance = o.tip_clearance;
+    options.lift_height = o.lift_height;
     plan = PlanAnalytic(problem, options, &info);
     plan.seed = o.seed.value_or(0);
     if (problem.arm && plan.status == "solved") {
@@ -169,6 +174,8 @@ void RegisterPlan(CLI::App& app, int& exit_code) {
   c->add_option("--tip-clearance", o->tip_clearance,
                 "analytic planner: while tipping, the finger the object does not need stands this far off "
                 "its face, m (default 0.0002; 0: both fingers on the object)");
+  c->add_option("--lift-height", o->lift_height,
+                "analytic planner: the lift ends with the object's lowest point this high, m (default 0.020)");
   c->add_option("--rest-edge", o->rest_edge, "resting edge at the start (see inspect)");
   c->add_option("--planner", o->planner, "planner name (see --list-planners)");
   c->add_option("--time", o->time_limit, "planning time limit of an OMPL planner, s (default 10; the search stops at its first plan)");

@@ -51,11 +51,11 @@ TEST_CASE("the beverage container: tip, regrasp, lift; dense and verified", "[pl
     CHECK(std::abs(b.object_pose.z() - a.object_pose.z()) <= M_PI / 180 + 1e-12);
     for (int f = 0; f < 2; ++f) CHECK((b.fingers[f] - a.fingers[f]).norm() <= 0.002 + 1e-12);
   }
-  // Ends lifted by the default 10 mm: lowest vertex at 0.010 m.
+  // Ends lifted by the default 20 mm: lowest vertex at 0.020 m.
   const Waypoint& last = plan.waypoints.back();
   double lowest = INFINITY;
   for (const Vec2& v : plan.polygon) lowest = std::min(lowest, ToWorld(last.object_pose, v).y());
-  CHECK(lowest == Approx(0.010).margin(1e-9));
+  CHECK(lowest == Approx(0.020).margin(1e-9));
   // Tipping about a pole on the pivot: the pivot vertex stays put while it tips.
   for (const Waypoint& w : plan.waypoints) {
     const PlanStep& step = plan.steps[static_cast<std::size_t>(w.step)];

@@ -93,16 +93,16 @@ TEST_CASE("thread counts: 0 is one per core, clamped to the trials; negative is 
 }
 
 TEST_CASE("trials on several threads report exactly what one thread does", "[simulation][threads]") {
-  // The container pick at paper noise, seed 1: trials 2 and 3 fail (each ends a
-  // little under 5 mm up, with its own height in the message), 0 and 1 succeed, so
-  // every field of a failure is compared.
-  const Plan plan = test::BundledPlan("beverage_container", 0.059, "rubber");
+  // The container pick on MDF at paper noise, seed 2: trials 0 and 1 fail at two
+  // times (a finger slips along the container at the lift), 2 and 3 succeed, so every
+  // field of a failure is compared.
+  const Plan plan = test::BundledPlan("beverage_container", 0.059, "mdf");
   constexpr int kTrials = 4;
   const auto run = [&](int threads) {
     std::vector<int> calls;
     const std::thread::id caller = std::this_thread::get_id();
     const TrialsReport report = RunTrials(
-        plan, kTrials, PaperNoise(), 1, {},
+        plan, kTrials, PaperNoise(), 2, {},
         [&](int done, int total) {
           CHECK(std::this_thread::get_id() == caller);  // the callback needs no locking
           CHECK(total == kTrials);
@@ -134,14 +134,14 @@ TEST_CASE("trials on several threads report exactly what one thread does", "[sim
   // Batches share one pool; each report is what RunTrials gives for that batch alone.
   std::vector<std::size_t> order;
   const std::vector<TrialsReport> batches = RunTrialBatches(
-      {TrialBatch{plan, 1, NoiseModel{}, 9, {}}, TrialBatch{plan, kTrials, PaperNoise(), 1, {}}}, 2,
+      {TrialBatch{plan, 1, NoiseModel{}, 9, {}}, TrialBatch{plan, kTrials, PaperNoise(), 2, {}}}, 2,
       [&](int done, int total, std::size_t batch) {
         CHECK(done == static_cast<int>(order.size()) + 1);
         CHECK(total == kTrials + 1);
         order.push_back(batch);
       });
   REQUIRE(batches.size() == 2);
-  CHECK(batches[0].successes == 1);  // the noise-free replay
+  CHECK(batches[0].successes == (SimulatePlan(plan).success ? 1 : 0));  // the noise-free replay
   same(batches[1]);
   CHECK(std::count(order.begin(), order.end(), 1u) == kTrials);
 }

@@ -189,9 +189,13 @@ TEST_CASE("frictionless fingers fail", "[simulation]") {
 }
 
 TEST_CASE("a CoM moved out of the grasp's support fails", "[simulation]") {
-  PhysicalPerturbation heavy_side;
-  heavy_side.com_offset = Vec2(-0.06, 0);  // outside the 70 mm base, beyond the lift's fingers
-  const SimulationResult r = SimulatePlan(Container(), SimulationSettings{}, heavy_side);
+  // The lift holds the container across its narrow end, by finger 1 under it and
+  // finger 2 on top: a cantilever. 60 mm down its axis, at its base, the CoM is twice
+  // as far from the fingers and the grasp lets it down. (Across the width the fingers
+  // hold even a CoM outside the 70 mm base: at +/-60 mm the pick succeeds, 14 mm up.)
+  PhysicalPerturbation heavy_end;
+  heavy_end.com_offset = Vec2(0, -0.06);
+  const SimulationResult r = SimulatePlan(Container(), SimulationSettings{}, heavy_end);
   CHECK_FALSE(r.success);
   CHECK(r.reason == FailureReason::kSlippedOutOfGrasp);
 }

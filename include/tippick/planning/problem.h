@@ -57,7 +57,8 @@ Plan PlanSkeleton(const PlanningProblem& problem, const std::string& planner, st
 struct AnalyticPlannerOptions {
   double max_rotation = 0.017453292519943295;  ///< per waypoint, rad (1 degree)
   double max_travel = 0.002;                   ///< per waypoint, m, fingers and object
-  double lift_height = 0.010;                  ///< lowest vertex height after the lift, m
+  double lift_height = 0.020;                  ///< lowest vertex height after the lift, m (a compliant
+                                               ///< arm lets a cantilevered grasp sag 5-7 mm)
   bool try_ccw = true;                         ///< tip counter-clockwise (the paper's case)
   bool try_cw = true;                          ///< tip clockwise (its mirror)
   /// While tipping, the finger the object does not need stands this far off its face,
