@@ -415,7 +415,12 @@ SimulationResult SimulatePlan(const Plan& plan, const SimulationSettings& settin
            "a ground contact slid " + Mm(pivot_slip) + " during " + kind, step);
       break;
     }
-    if (error > settings.track_limit && t <= plan_end) {
+    // The pose is tracked while the ground has a part in holding the object. While the
+    // fingers alone hold it, the slip at the contacts is what is judged: a cantilevered
+    // grasp sags on the compliant mount, its far end 10 mm and more off the plan,
+    // without a finger moving on the object (and a place starts held).
+    const bool tracked = t <= plan_end && !track.Held();
+    if (error > settings.track_limit && tracked) {
       std::string what = "the object is " + Mm(error) + " off its planned pose during " + kind;
       if (!touched)
         fail(FailureReason::kFingersMissed, what + " and no finger has touched it", step);

@@ -40,7 +40,15 @@ TEST_CASE("noise-free verified picks and places of bundled objects succeed", "[s
                        Case{"bottle_brush", 0.050, "rubber", "pick"},
                        Case{"metal_bar", 0.0255, "rubber", "pick"},  // parallel faces, zero clearance
                        Case{"wool_spool", 0.056, "rubber", "pick"},
-                       Case{"potato_chip_carton", 0.0605, "mdf", "place"}}) {
+                       Case{"potato_chip_carton", 0.0605, "mdf", "place"},
+                       // chords of parallel faces, the idle finger standing off
+                       Case{"aluminium_8020", 0.0255, "rubber", "pick"},
+                       Case{"cylinder", 0.0505, "rubber", "pick"},
+                       Case{"pencil_case", 0.0405, "rubber", "pick"},
+                       Case{"pasta_carton", 0.0755, "carpet", "pick"},
+                       // cantilevers that sag on the compliant mount and hold
+                       Case{"beverage_container_50ml", 0.059, "rubber", "pick"},
+                       Case{"beverage_container_50ml", 0.059, "mdf", "place"}}) {
     INFO(c.object << " " << c.task << " on " << c.surface);
     const Plan plan = BundledPlan(c.object, c.delta, c.surface, c.task);
     const SimulationResult r = SimulatePlan(plan);
@@ -188,16 +196,23 @@ TEST_CASE("frictionless fingers fail", "[simulation]") {
   CHECK(r.reason != FailureReason::kNone);
 }
 
-TEST_CASE("a CoM moved out of the grasp's support fails", "[simulation]") {
-  // The lift holds the container across its narrow end, by finger 1 under it and
-  // finger 2 on top: a cantilever. 60 mm down its axis, at its base, the CoM is twice
-  // as far from the fingers and the grasp lets it down. (Across the width the fingers
-  // hold even a CoM outside the 70 mm base: at +/-60 mm the pick succeeds, 14 mm up.)
-  PhysicalPerturbation heavy_end;
-  heavy_end.com_offset = Vec2(0, -0.06);
-  const SimulationResult r = SimulatePlan(Container(), SimulationSettings{}, heavy_end);
-  CHECK_FALSE(r.success);
-  CHECK(r.reason == FailureReason::kSlippedOutOfGrasp);
+TEST_CASE("a CoM moved outside the edge the object is placed on fails", "[simulation]") {
+  // The container's base is 70 mm wide. Placed with the CoM 40 mm off its middle, it
+  // cannot rest on its base after release and falls over; 30 mm off, it still rests.
+  // (A held grasp is not the support to move the CoM out of: the fingers hold even a
+  // CoM 120 mm down the container's axis, sagging, a finger nowhere slipping.)
+  const Plan place = BundledPlan("beverage_container", 0.059, "rubber", "place");
+  for (const double x : {-0.04, 0.04}) {
+    PhysicalPerturbation outside;
+    outside.com_offset = Vec2(x, 0);
+    const SimulationResult r = SimulatePlan(place, SimulationSettings{}, outside);
+    INFO("CoM offset " << x << ": " << r.message);
+    CHECK_FALSE(r.success);
+    CHECK(r.reason == FailureReason::kKnockedOver);
+  }
+  PhysicalPerturbation inside;
+  inside.com_offset = Vec2(-0.03, 0);
+  RequireSuccess(SimulatePlan(place, SimulationSettings{}, inside));
 }
 
 TEST_CASE("a replay is deterministic bit for bit", "[simulation]") {
