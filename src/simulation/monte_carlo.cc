@@ -210,6 +210,7 @@ PhysicalPerturbation SampleNoise(const NoiseModel& noise, std::uint64_t seed, in
   p.mu_ground_scale = 1.0 + noise.mu_ground * mu_g;
   p.mu_finger_scale = 1.0 + noise.mu_finger * mu_f;
   p.finger_offset = noise.finger * placement * tangent;
+  p.force_sensing_scale = 1.0 + noise.torque * r.Symmetric();  // drawn last: the others keep their values
   return p;
 }
 

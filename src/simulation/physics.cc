@@ -22,6 +22,8 @@ struct Pose2 {
 
 Pose2 PoseOf(const Vec3& p) { return {p.head<2>(), p.z()}; }
 
+double Cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
 // Largest distance between where two poses put the object's hull vertices.
 double HullDistance(const std::vector<Vec2>& hull, const Pose2& a, const Pose2& b) {
   double worst = 0;
@@ -189,7 +191,7 @@ std::vector<int> GroundVertices(const Plan& plan, const Waypoint& w) {
 class PlanTrack {
  public:
   PlanTrack(const Plan& plan, std::vector<std::array<Vec2, 2>> centres)
-      : plan_(plan), centres_(std::move(centres)) {
+      : plan_(plan), centres_(std::move(centres)), turn_(plan.waypoints.size(), 0.0) {
     for (const Waypoint& w : plan.waypoints) ground_.push_back(GroundVertices(plan, w));
   }
   double start() const { return plan_.waypoints.front().t; }
@@ -206,7 +208,26 @@ class PlanTrack {
   std::size_t next() const { return std::min(k_ + 1, plan_.waypoints.size() - 1); }
   Vec2 Centre(int i) const {
     const auto f = static_cast<std::size_t>(i);
-    return (1 - u_) * centres_[k_][f] + u_ * centres_[next()][f];
+    const Vec2 c = (1 - u_) * centres_[k_][f] + u_ * centres_[next()][f];
+    const double turn = (1 - u_) * turn_[k_] + u_ * turn_[next()];
+    if (i == 0 || turn == 0.0) return c;
+    const Vec2 c1 = Centre(0);
+    return c1 + Rotate(turn, Vec2(c - c1));
+  }
+  // Waypoint index the cursor's segment starts at, and how far along it is.
+  std::size_t index() const { return k_; }
+  double along() const { return u_; }
+  // The guarded landing at waypoint `land` turned finger 2 on by `turn` about finger 1:
+  // the turn holds while finger 2 stays on that contact, fades over the stretch where
+  // it touches nothing after (its next swing) and is gone from its next landing on.
+  void TurnFinger2From(std::size_t land, double turn) {
+    const std::size_t n = turn_.size();
+    std::size_t k = land;
+    while (k < n && FindContact(plan_.waypoints[k], "finger2")) turn_[k++] += turn;
+    std::size_t next_land = k;
+    while (next_land < n && !FindContact(plan_.waypoints[next_land], "finger2")) ++next_land;
+    for (std::size_t j = k; j < next_land; ++j)
+      turn_[j] += next_land == n ? turn : turn * double(next_land - j) / double(next_land - k + 1);
   }
   Vec2 CentreAt(std::size_t k, int i) const { return centres_[k][static_cast<std::size_t>(i)]; }
   Pose2 ObjectPose() const {
@@ -226,6 +247,7 @@ class PlanTrack {
  private:
   const Plan& plan_;
   std::vector<std::array<Vec2, 2>> centres_;
+  std::vector<double> turn_;  // finger 2's extra turn about finger 1 per waypoint (guarded landings), rad
   std::vector<std::vector<int>> ground_;
   std::size_t k_ = 0;
   double u_ = 0;
@@ -267,9 +289,9 @@ SceneSpec SceneWithCentres(const Plan& plan, const PhysicalPerturbation& perturb
                            const std::vector<std::array<Vec2, 2>>& centres) {
   if (plan.status != "solved" || plan.waypoints.empty())
     ThrowInvalidData("simulation: the plan is not solved or has no waypoints");
-  if (!(perturbation.mass_scale > 0) || !(perturbation.mu_ground_scale >= 0) ||
+  if (!(perturbation.mass_scale > 0) || !(perturbation.mu_ground_scale >= 0) || !(perturbation.force_sensing_scale > 0) ||
       !(perturbation.mu_finger_scale >= 0))
-    ThrowInvalidData("simulation: mass scale must be positive, friction scales non-negative");
+    ThrowInvalidData("simulation: mass and force-sensing scales must be positive, friction scales non-negative");
   SceneSpec spec;
   spec.object.polygon = plan.polygon;
   spec.object.com = plan.com + perturbation.com_offset;
@@ -302,9 +324,31 @@ SimulationResult SimulatePlan(const Plan& plan, const SimulationSettings& settin
   const bool place = plan.task == "place";
 
   const double plan_start = settings.settle_time;
-  const double plan_end = plan_start + (track.end() - track.start()) * settings.time_scale;
+  // Both move on by the time the plan waits at guarded landings (below).
+  double plan_end = plan_start + (track.end() - track.start()) * settings.time_scale;
   const double retreat = place ? 0.5 : 0.0;  // a place lets go: fingers back off 10 mm
-  const double total = plan_end + retreat + settings.hold_time;
+  double total = plan_end + retreat + settings.hold_time;
+  double waited = 0.0;  // s of simulation time the plan has waited
+
+  // Guarded landings (the paper's guard C0): where a regrasp swing lands finger 2 and
+  // it is not pressing on the object, the plan waits while finger 2 turns on about
+  // finger 1, in the swing's direction at landing_turn_rate, until its contact force
+  // reaches landing_force or it has turned landing_max_turn.
+  std::vector<std::size_t> landings;
+  std::vector<double> landing_dir;
+  for (std::size_t k = 1; k < plan.waypoints.size(); ++k) {
+    const Waypoint& w = plan.waypoints[k];
+    const Waypoint& before = plan.waypoints[k - 1];
+    const auto s_k = static_cast<std::size_t>(w.step);
+    if (s_k >= plan.steps.size() || plan.steps[s_k].kind != "regrasp") continue;
+    if (!FindContact(w, "finger2") || FindContact(before, "finger2")) continue;
+    const double swing = Cross2(before.fingers[1] - before.fingers[0], w.fingers[1] - w.fingers[0]);
+    landings.push_back(k);
+    landing_dir.push_back(swing >= 0 ? 1.0 : -1.0);
+  }
+  std::size_t landing = 0;  // the next landing to guard
+  bool guarding = false;
+  double guard_turn = 0.0;
   const std::size_t last = plan.waypoints.size() - 1;
   std::array<Vec2, 2> away{Vec2::Zero(), Vec2::Zero()};
   if (place) {
@@ -336,7 +380,7 @@ SimulationResult SimulatePlan(const Plan& plan, const SimulationSettings& settin
 
   // Finger targets at simulation time t (moves the track's cursor to t).
   auto targets_at = [&](double t) {
-    track.Seek(track.start() + std::clamp(t - plan_start, 0.0, plan_end - plan_start) /
+    track.Seek(track.start() + std::clamp(t - plan_start - waited, 0.0, plan_end - plan_start - waited) /
                                    settings.time_scale);
     const double r = place ? std::clamp((t - plan_end) / std::max(retreat, 1e-9), 0.0, 1.0) : 0.0;
     return std::array<Vec2, 2>{track.Centre(0) + r * away[0], track.Centre(1) + r * away[1]};
@@ -375,6 +419,27 @@ SimulationResult SimulatePlan(const Plan& plan, const SimulationSettings& settin
       trace->push_back(sample);
     }
     touched = touched || contacts.finger_contacts[0] > 0 || contacts.finger_contacts[1] > 0;
+
+    if (landing < landings.size() && !place) {
+      const std::size_t k = landings[landing];
+      const bool reached = track.index() >= k || (track.index() + 1 == k && track.along() >= 1.0);
+      const bool pressing = contacts.finger_contacts[1] > 0 &&
+                            perturbation.force_sensing_scale * contacts.finger_force[1].norm() >= settings.landing_force;
+      if (reached && !guarding && !pressing) guarding = true;
+      if (reached && (pressing || std::abs(guard_turn) >= settings.landing_max_turn)) {
+        guarding = false;
+        guard_turn = 0.0;
+        ++landing;
+      } else if (guarding) {
+        const double dt = check_every * settings.timestep;
+        const double turn = landing_dir[landing] * settings.landing_turn_rate * dt;
+        track.TurnFinger2From(k, turn);
+        guard_turn += turn;
+        waited += dt;
+        plan_end += dt;
+        total += dt;
+      }
+    }
 
     // A planned ground contact must stay where the plan keeps it.
     double pivot_slip = 0;

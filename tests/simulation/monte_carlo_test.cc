@@ -56,6 +56,7 @@ TEST_CASE("noise samples: inside the model's bounds, a function of (seed, trial)
     CHECK(std::abs(p.mu_finger_scale - 1) <= noise.mu_finger);
     CHECK(p.finger_offset.norm() <= noise.finger);
     CHECK(p.finger_offset.y() == 0.0);  // along the default tangent, +x
+    CHECK(std::abs(p.force_sensing_scale - 1) <= noise.torque);
     mean_mu += p.mu_ground_scale / kTrials;
     lo = std::min(lo, p.mu_ground_scale);
     hi = std::max(hi, p.mu_ground_scale);
@@ -75,6 +76,14 @@ TEST_CASE("noise samples: inside the model's bounds, a function of (seed, trial)
   CHECK(none.com_offset.isZero());
   CHECK(none.mass_scale == 1.0);
   CHECK(none.finger_offset.isZero());
+  CHECK(none.force_sensing_scale == 1.0);
+  // The torque noise alone moves only the sensing.
+  NoiseModel torque_only;
+  torque_only.torque = 0.2;
+  const PhysicalPerturbation t = SampleNoise(torque_only, 7, 3);
+  CHECK(t.force_sensing_scale != 1.0);
+  CHECK(t.mass_scale == 1.0);
+  CHECK(t.com_offset.isZero());
 }
 
 TEST_CASE("thread counts: 0 is one per core, clamped to the trials; negative is an error", "[simulation][threads]") {
@@ -93,16 +102,15 @@ TEST_CASE("thread counts: 0 is one per core, clamped to the trials; negative is 
 }
 
 TEST_CASE("trials on several threads report exactly what one thread does", "[simulation][threads]") {
-  // The container pick on MDF at paper noise, seed 2: trials 0 and 1 fail at two
-  // times (a finger slips along the container at the lift), 2 and 3 succeed, so every
-  // field of a failure is compared.
-  const Plan plan = test::BundledPlan("beverage_container", 0.059, "mdf");
+  // The DVD pick at paper noise, seed 4: trials 2 and 3 fail at two times (the pivot
+  // slides), 0 and 1 succeed, so every field of a failure is compared.
+  const Plan plan = test::BundledPlan("dvd", 0.0145, "rubber");
   constexpr int kTrials = 4;
   const auto run = [&](int threads) {
     std::vector<int> calls;
     const std::thread::id caller = std::this_thread::get_id();
     const TrialsReport report = RunTrials(
-        plan, kTrials, PaperNoise(), 2, {},
+        plan, kTrials, PaperNoise(), 4, {},
         [&](int done, int total) {
           CHECK(std::this_thread::get_id() == caller);  // the callback needs no locking
           CHECK(total == kTrials);
@@ -134,7 +142,7 @@ TEST_CASE("trials on several threads report exactly what one thread does", "[sim
   // Batches share one pool; each report is what RunTrials gives for that batch alone.
   std::vector<std::size_t> order;
   const std::vector<TrialsReport> batches = RunTrialBatches(
-      {TrialBatch{plan, 1, NoiseModel{}, 9, {}}, TrialBatch{plan, kTrials, PaperNoise(), 2, {}}}, 2,
+      {TrialBatch{plan, 1, NoiseModel{}, 9, {}}, TrialBatch{plan, kTrials, PaperNoise(), 4, {}}}, 2,
       [&](int done, int total, std::size_t batch) {
         CHECK(done == static_cast<int>(order.size()) + 1);
         CHECK(total == kTrials + 1);

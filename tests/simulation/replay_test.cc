@@ -81,6 +81,25 @@ TEST_CASE("cartons on a chord: both fingers on them wedge them, the idle finger 
   }
 }
 
+TEST_CASE("a regrasp lands finger 2 by a force guard: off by the pivot's slide, it turns on until it presses",
+          "[simulation][landing]") {
+  // On MDF (ground friction 0.4) the container's pivot slides 0.8 mm late in the tip,
+  // so finger 2's planned landing point is off the container: landed there, the lift
+  // starts on finger 1 alone and the container falls onto it. Guarded (the paper's
+  // C0), the plan waits while finger 2 turns on until it presses.
+  const Plan plan = BundledPlan("beverage_container", 0.059, "mdf");
+  SimulationSettings unguarded;
+  unguarded.landing_max_turn = 0.0;
+  const SimulationResult blind = SimulatePlan(plan, unguarded);
+  CHECK_FALSE(blind.success);
+  CHECK(blind.reason == FailureReason::kSlippedOutOfGrasp);
+  const SimulationResult guarded = SimulatePlan(plan);
+  RequireSuccess(guarded);
+  // The wait shows in the simulated time: longer than the unguarded plan's would be.
+  SimulationSettings rubber_like;
+  CHECK(guarded.sim_time > rubber_like.settle_time + plan.waypoints.back().t + rubber_like.hold_time);
+}
+
 TEST_CASE("slip is sliding at the contacts, not the object turning with a compliant gripper",
           "[simulation]") {
   // The steel bar's lift holds it across its 25.4 mm width, fingers 3.6 mm apart

@@ -24,8 +24,8 @@ struct NoiseModel {
   double finger = 0.0;     ///< m: gripper placement error along the object's surface at finger
                            ///< 1's first contact, in [-finger, finger] (the approach is guarded:
                            ///< it stops at contact, so the error is where, not how deep)
-  double torque = 0.0;     ///< relative torque-sensing error; only reactive execution senses
-                           ///< torque, so the open-loop replay records it and does not apply it
+  double torque = 0.0;     ///< relative torque-sensing error: the replay's one reactive step, the
+                           ///< guarded landing of a regrasp, senses finger 2's force with it
 
   bool IsNone() const;
 };

@@ -33,6 +33,7 @@ struct PhysicalPerturbation {
   double mu_ground_scale = 1.0;       ///< ground friction = plan's x this
   double mu_finger_scale = 1.0;       ///< finger friction = plan's x this
   Vec2 finger_offset = Vec2::Zero();  ///< both fingers placed this far off, world frame, m, for the whole run
+  double force_sensing_scale = 1.0;   ///< the guarded landing senses finger 2's force as the true force x this
 };
 
 /// Outcome of one replay. Times are simulation times from the start of the replay
