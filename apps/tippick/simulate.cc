@@ -242,7 +242,7 @@ int RunSuite(const SimulateOptions& o, const NoiseModel& noise, int trials) {
     planner_text += bound;
   }
   const std::string settings = "Planner " + planner_text + "; " + std::to_string(trials) + " trials per case; noise " +
-                               NoiseSpec(noise) + " (torque error: not applied, the replay is open loop); seed " +
+                               NoiseSpec(noise) + " (torque error: in the force guard of regrasp landings); seed " +
                                std::to_string(o.seed) + "; paper: " + (reference.empty() ? "none" : reference) + ".";
   WriteText(base + ".csv", SimulationCsv(rows));
   WriteText(base + ".md", SimulationMarkdown(rows, suite.name + " in simulation", settings));
