@@ -23,4 +23,7 @@ inline Vec2 Rotate(double theta, const Vec2& v) {
   return Vec2(c * v.x() - s * v.y(), s * v.x() + c * v.y());
 }
 
+/// The planar cross product a.x b.y - a.y b.x (> 0: b is counter-clockwise of a).
+inline double Cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
 }  // namespace tippick

@@ -25,8 +25,6 @@ constexpr double kAngleTol = 1e-12;
 // Relative slack on lengths, for tangencies of the finger circle and range ends.
 constexpr double kRelTol = 1e-12;
 
-double Cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
-
 // Unsigned angle in [0, pi]; atan2 keeps it accurate near 0 and pi, where acos is not.
 double Angle(const Vec2& a, const Vec2& b) { return std::atan2(std::abs(Cross(a, b)), a.dot(b)); }
 

@@ -44,8 +44,6 @@ namespace {
 
 using namespace quasistatic;  // NOLINT: the shared tolerances and angle helpers
 
-double Cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
-
 std::string Num(double v) { return NumberText(v, 4); }
 
 PlanStep Step(const char* kind) {

@@ -33,8 +33,6 @@ constexpr int kGroundHit = -2;
 
 using Geometry = std::shared_ptr<const fcl::CollisionGeometryd>;
 
-double Cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
-
 struct Box2 {
   Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity());
   Vec2 hi = Vec2::Constant(-std::numeric_limits<double>::infinity());

@@ -22,8 +22,6 @@ struct Pose2 {
 
 Pose2 PoseOf(const Vec3& p) { return {p.head<2>(), p.z()}; }
 
-double Cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
-
 // Largest distance between where two poses put the object's hull vertices.
 double HullDistance(const std::vector<Vec2>& hull, const Pose2& a, const Pose2& b) {
   double worst = 0;
@@ -342,7 +340,7 @@ SimulationResult SimulatePlan(const Plan& plan, const SimulationSettings& settin
     const auto s_k = static_cast<std::size_t>(w.step);
     if (s_k >= plan.steps.size() || plan.steps[s_k].kind != "regrasp") continue;
     if (!FindContact(w, "finger2") || FindContact(before, "finger2")) continue;
-    const double swing = Cross2(before.fingers[1] - before.fingers[0], w.fingers[1] - w.fingers[0]);
+    const double swing = Cross(before.fingers[1] - before.fingers[0], w.fingers[1] - w.fingers[0]);
     landings.push_back(k);
     landing_dir.push_back(swing >= 0 ? 1.0 : -1.0);
   }
