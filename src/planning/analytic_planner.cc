@@ -150,51 +150,7 @@ class Procedure {
         AddStep(tip);
         new_tip_step = false;
       }
-      if (!StandoffHolds(next)) {
-        // The other finger takes over where the holder gives out on the way to `next`
-        // (the CoM crossing the pivot, where the ground nearly holds the object alone),
-        // or here. Where a band of poses has both holding alone (margins > 0, so that
-        // rounding cannot put a waypoint outside), the two switch in its middle with
-        // the object still; where the bands only meet (a box: both margins are 0 at
-        // the balance), the object turns across the meeting point with both fingers on
-        // it: by at most 1 urad, in the Table I plans by 1e-16 rad.
-        const int before = holder_;
-        const Vec3 start = pose_;  // `next` is the rotation by phi from here
-        int after = -1;
-        if (before >= 0 && HolderMargin(1 - before, start) < -kMarginTol) {
-          after = 1 - before;
-          const auto at = [&](double turn) {
-            const Vec2 origin = pivot_W + Rotate(turn, Vec2(start.head<2>() - pivot_W));
-            return Vec3(origin.x(), origin.y(), start.z() + turn);
-          };
-          const auto old_holds = [&](double turn) {
-            return StandoffHolds(at(turn)) && HolderMargin(before, at(turn)) > 0;
-          };
-          const auto new_holds = [&](double turn) { return HolderMargin(after, at(turn)) > 0; };
-          double old_lo = 0.0, old_hi = phi, new_lo = 0.0, new_hi = phi;  // bands [0, old_lo], [new_hi, phi]
-          for (int it = 0; it < 50; ++it) {
-            const double a = 0.5 * (old_lo + old_hi), b = 0.5 * (new_lo + new_hi);
-            (old_holds(a) ? old_lo : old_hi) = a;
-            (new_holds(b) ? new_hi : new_lo) = b;
-          }
-          const double mid = 0.5 * (old_lo + new_hi);
-          const double off = std::min(old_lo, mid), on = std::max(new_hi, mid);
-          if (off > 1e-9 && on - off < 1e-6 && old_holds(off) && new_holds(on)) {
-            pose_ = at(off);
-            Record(Phase::kTip);
-            StandBack();
-            if (on > off) {
-              pose_ = at(on);
-              Record(Phase::kTip);
-            }
-          } else {
-            after = -1;
-          }
-        }
-        StandBack();
-        StandOff(after >= 0 ? after : (before >= 0 ? 1 - before : -1));
-        if (!StandoffHolds(next)) StandBack();
-      }
+      if (!StandoffHolds(next)) HandOver(pivot_W, phi, next);
       pose_ = next;
       turned += phi;
       Record(Phase::kTip);
@@ -447,6 +403,53 @@ class Procedure {
       if (s_.polygon.ContainsStrictly(p_B, 0.0)) return false;
     }
     return true;
+  }
+
+  // The holder cannot go on to `next`, the rotation by phi about pivot_W from pose_.
+  void HandOver(const Vec2& pivot_W, double phi, const Vec3& next) {
+    // The other finger takes over where the holder gives out on the way to `next`
+    // (the CoM crossing the pivot, where the ground nearly holds the object alone),
+    // or here. Where a band of poses has both holding alone (margins > 0, so that
+    // rounding cannot put a waypoint outside), the two switch in its middle with
+    // the object still; where the bands only meet (a box: both margins are 0 at
+    // the balance), the object turns across the meeting point with both fingers on
+    // it: by at most 1 urad, in the Table I plans by 1e-16 rad.
+    const int before = holder_;
+    const Vec3 start = pose_;  // `next` is the rotation by phi from here
+    int after = -1;
+    if (before >= 0 && HolderMargin(1 - before, start) < -kMarginTol) {
+      after = 1 - before;
+      const auto at = [&](double turn) {
+        const Vec2 origin = pivot_W + Rotate(turn, Vec2(start.head<2>() - pivot_W));
+        return Vec3(origin.x(), origin.y(), start.z() + turn);
+      };
+      const auto old_holds = [&](double turn) {
+        return StandoffHolds(at(turn)) && HolderMargin(before, at(turn)) > 0;
+      };
+      const auto new_holds = [&](double turn) { return HolderMargin(after, at(turn)) > 0; };
+      double old_lo = 0.0, old_hi = phi, new_lo = 0.0, new_hi = phi;  // bands [0, old_lo], [new_hi, phi]
+      for (int it = 0; it < 50; ++it) {
+        const double a = 0.5 * (old_lo + old_hi), b = 0.5 * (new_lo + new_hi);
+        (old_holds(a) ? old_lo : old_hi) = a;
+        (new_holds(b) ? new_hi : new_lo) = b;
+      }
+      const double mid = 0.5 * (old_lo + new_hi);
+      const double off = std::min(old_lo, mid), on = std::max(new_hi, mid);
+      if (off > 1e-9 && on - off < 1e-6 && old_holds(off) && new_holds(on)) {
+        pose_ = at(off);
+        Record(Phase::kTip);
+        StandBack();
+        if (on > off) {
+          pose_ = at(on);
+          Record(Phase::kTip);
+        }
+      } else {
+        after = -1;
+      }
+    }
+    StandBack();
+    StandOff(after >= 0 ? after : (before >= 0 ? 1 - before : -1));
+    if (!StandoffHolds(next)) StandBack();
   }
 
   // Swings finger 2 about finger 1 to `landing`, recording the waypoints.
