@@ -222,25 +222,22 @@ class Procedure {
   // other finger rides along and takes over when the CoM crosses the pivot.
   bool TipHolds(const Vec3& pose, const Finger& f1, const Finger& f2) {
     if (FingerBelowClearance(f1, pose) || FingerBelowClearance(f2, pose)) return false;
-    const std::vector<Contact> ground = GroundContacts(pose);
     if (!c_.squeeze_free) {
-      std::vector<Contact> contacts = ground;
+      std::vector<Contact> contacts = GroundContacts(pose);
       contacts.push_back(FingerContact(f1, pose, s_.mu_finger));
       contacts.push_back(FingerContact(f2, pose, s_.mu_finger));
       return Holds(contacts, pose);
     }
-    for (const Finger* f : {&f1, &f2}) {
-      std::vector<Contact> contacts = ground;
-      contacts.push_back(FingerContact(*f, pose, s_.mu_finger));
-      if (Holds(contacts, pose)) return true;
-    }
-    return false;
+    return OneFingerMargin(f1, pose) >= -kMarginTol || OneFingerMargin(f2, pose) >= -kMarginTol;
   }
 
-  bool RegraspHolds(const Vec3& pose, const Finger& f1) {
+  bool RegraspHolds(const Vec3& pose, const Finger& f1) { return OneFingerMargin(f1, pose) >= -kMarginTol; }
+
+  // The equilibrium margin of the ground and finger f alone, with friction, at `pose`.
+  double OneFingerMargin(const Finger& f, const Vec3& pose) {
     std::vector<Contact> contacts = GroundContacts(pose);
-    contacts.push_back(FingerContact(f1, pose, s_.mu_finger));
-    return Holds(contacts, pose);
+    contacts.push_back(FingerContact(f, pose, s_.mu_finger));
+    return CheckEquilibrium(contacts, s_.mass, ToWorld(pose, s_.com_B), s_.gravity).margin;
   }
 
   bool LiftHolds(const Vec3& pose, const Finger& f1, const Finger& f2) {
@@ -528,10 +525,8 @@ class Procedure {
 
   // Ground and finger i (0 or 1) alone hold the object at `pose`: the margin, or -inf.
   double HolderMargin(int i, const Vec3& pose) {
-    if (FingerBelowClearance(i == 0 ? f1_ : f2_, pose)) return -INFINITY;
-    std::vector<Contact> contacts = GroundContacts(pose);
-    contacts.push_back(FingerContact(i == 0 ? f1_ : f2_, pose, s_.mu_finger));
-    return CheckEquilibrium(contacts, s_.mass, ToWorld(pose, s_.com_B), s_.gravity).margin;
+    const Finger& f = i == 0 ? f1_ : f2_;
+    return FingerBelowClearance(f, pose) ? -INFINITY : OneFingerMargin(f, pose);
   }
 
   // Where the idle finger stands at `pose` with the gripper turned by `turn` about the

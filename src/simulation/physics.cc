@@ -90,6 +90,20 @@ GuardedPlacement GuardedApproach(const Plan& plan, const Vec2& offset) {
 
 namespace {
 
+// Adds finger 2's turn about finger 1 from waypoint `from` on to `turns` (one per
+// waypoint): it holds while finger 2 stays on that contact, fades out over the stretch
+// after where it touches nothing (its next swing), and is gone from its next landing
+// on, the plan's own landing; kept to the end if it never lands again.
+void AddFinger2Turn(const Plan& plan, std::size_t from, double turn, std::vector<double>& turns) {
+  const std::size_t n = turns.size();
+  std::size_t k = from;
+  while (k < n && FindContact(plan.waypoints[k], "finger2")) turns[k++] += turn;
+  std::size_t land = k;
+  while (land < n && !FindContact(plan.waypoints[land], "finger2")) ++land;
+  for (std::size_t j = k; j < land; ++j)
+    turns[j] += land == n ? turn : turn * double(land - j) / double(land - k + 1);
+}
+
 // For a point finger outside the object but within 1 mm of it, the unit direction
 // from the nearest boundary point to it; nothing otherwise.
 std::optional<Vec2> JustOff(const Polygon& polygon, const Waypoint& w, const Vec2& p_W) {
@@ -113,21 +127,10 @@ std::vector<std::array<Vec2, 2>> FingerCentres(const Plan& plan, const Vec2& off
   std::vector<std::array<Vec2, 2>> centres(n);
   for (int i = 0; i < 2; ++i) {
     const std::string name = i == 0 ? "finger1" : "finger2";
-    // Finger 2's guarded turn holds while it stays on its first contact, fades out
-    // over the first stretch where it touches nothing (a regrasp's swing) and is gone
-    // from its next landing on: the plan's own landing.
+    // Finger 2's guarded turn, from its first contact on (GuardedApproach gives a
+    // turn only when waypoint 0 lists it).
     std::vector<double> rotation(n, 0.0);
-    if (i == 1 && turn != 0.0) {
-      std::size_t k = 0;
-      while (k < n && FindContact(plan.waypoints[k], name)) rotation[k++] = turn;
-      std::size_t land = k;
-      while (land < n && !FindContact(plan.waypoints[land], name)) ++land;
-      if (land == n) {
-        for (; k < n; ++k) rotation[k] = turn;  // never lands again: keep the turn
-      } else if (k > 0) {
-        for (std::size_t j = k; j < land; ++j) rotation[j] = turn * double(land - j) / double(land - k + 1);
-      }
-    }
+    if (i == 1 && turn != 0.0) AddFinger2Turn(plan, 0, turn, rotation);
     std::vector<std::optional<Vec2>> shift(n);
     for (std::size_t k = 0; k < n; ++k) {
       const Waypoint& w = plan.waypoints[k];
@@ -215,18 +218,8 @@ class PlanTrack {
   // Waypoint index the cursor's segment starts at, and how far along it is.
   std::size_t index() const { return k_; }
   double along() const { return u_; }
-  // The guarded landing at waypoint `land` turned finger 2 on by `turn` about finger 1:
-  // the turn holds while finger 2 stays on that contact, fades over the stretch where
-  // it touches nothing after (its next swing) and is gone from its next landing on.
-  void TurnFinger2From(std::size_t land, double turn) {
-    const std::size_t n = turn_.size();
-    std::size_t k = land;
-    while (k < n && FindContact(plan_.waypoints[k], "finger2")) turn_[k++] += turn;
-    std::size_t next_land = k;
-    while (next_land < n && !FindContact(plan_.waypoints[next_land], "finger2")) ++next_land;
-    for (std::size_t j = k; j < next_land; ++j)
-      turn_[j] += next_land == n ? turn : turn * double(next_land - j) / double(next_land - k + 1);
-  }
+  // The guarded landing at waypoint `land` turned finger 2 on by `turn` about finger 1.
+  void TurnFinger2From(std::size_t land, double turn) { AddFinger2Turn(plan_, land, turn, turn_); }
   Vec2 CentreAt(std::size_t k, int i) const { return centres_[k][static_cast<std::size_t>(i)]; }
   Pose2 ObjectPose() const {
     const Vec3 p = (1 - u_) * plan_.waypoints[k_].object_pose + u_ * plan_.waypoints[next()].object_pose;
@@ -332,8 +325,11 @@ SimulationResult SimulatePlan(const Plan& plan, const SimulationSettings& settin
   // it is not pressing on the object, the plan waits while finger 2 turns on about
   // finger 1, in the swing's direction at landing_turn_rate, until its contact force
   // reaches landing_force or it has turned landing_max_turn.
-  std::vector<std::size_t> landings;
-  std::vector<double> landing_dir;
+  struct Landing {
+    std::size_t waypoint;
+    double dir;  // +1: the swing turned finger 2 counter-clockwise about finger 1
+  };
+  std::vector<Landing> landings;
   for (std::size_t k = 1; k < plan.waypoints.size(); ++k) {
     const Waypoint& w = plan.waypoints[k];
     const Waypoint& before = plan.waypoints[k - 1];
@@ -341,12 +337,10 @@ SimulationResult SimulatePlan(const Plan& plan, const SimulationSettings& settin
     if (s_k >= plan.steps.size() || plan.steps[s_k].kind != "regrasp") continue;
     if (!FindContact(w, "finger2") || FindContact(before, "finger2")) continue;
     const double swing = Cross(before.fingers[1] - before.fingers[0], w.fingers[1] - w.fingers[0]);
-    landings.push_back(k);
-    landing_dir.push_back(swing >= 0 ? 1.0 : -1.0);
+    landings.push_back(Landing{k, swing >= 0 ? 1.0 : -1.0});
   }
   std::size_t landing = 0;  // the next landing to guard
-  bool guarding = false;
-  double guard_turn = 0.0;
+  double guard_turn = 0.0;  // finger 2's turn at it so far
   const std::size_t last = plan.waypoints.size() - 1;
   std::array<Vec2, 2> away{Vec2::Zero(), Vec2::Zero()};
   if (place) {
@@ -418,19 +412,19 @@ SimulationResult SimulatePlan(const Plan& plan, const SimulationSettings& settin
     }
     touched = touched || contacts.finger_contacts[0] > 0 || contacts.finger_contacts[1] > 0;
 
+    // (The cursor stands still while the plan waits, so a landing once reached stays
+    // reached until it is done.)
     if (landing < landings.size() && !place) {
-      const std::size_t k = landings[landing];
+      const std::size_t k = landings[landing].waypoint;
       const bool reached = track.index() >= k || (track.index() + 1 == k && track.along() >= 1.0);
       const bool pressing = contacts.finger_contacts[1] > 0 &&
                             perturbation.force_sensing_scale * contacts.finger_force[1].norm() >= settings.landing_force;
-      if (reached && !guarding && !pressing) guarding = true;
       if (reached && (pressing || std::abs(guard_turn) >= settings.landing_max_turn)) {
-        guarding = false;
         guard_turn = 0.0;
         ++landing;
-      } else if (guarding) {
+      } else if (reached) {
         const double dt = check_every * settings.timestep;
-        const double turn = landing_dir[landing] * settings.landing_turn_rate * dt;
+        const double turn = landings[landing].dir * settings.landing_turn_rate * dt;
         track.TurnFinger2From(k, turn);
         guard_turn += turn;
         waited += dt;
