@@ -245,8 +245,13 @@ class Procedure {
     if (tilt > c_.lift_tilt + 1e-12) return false;
     const double mu2 = c_.squeeze_free ? 0.0 : s_.mu_finger;
     const Contact under = FingerContact(f1, pose, s_.mu_finger), other = FingerContact(f2, pose, mu2);
-    return Holds({under, other}, pose) &&
-           GripWithin(under, other, s_.mu_finger, s_.mass, ToWorld(pose, s_.com_B), s_.gravity, s_.max_grip_force);
+    if (!Holds({under, other}, pose)) return false;
+    if (c_.squeeze_free) {
+      for (const Contact& aside : LiftPushesAside(other)) {
+        if (!Holds({under, aside}, pose)) return false;
+      }
+    }
+    return GripWithin(under, other, s_.mu_finger, s_.mass, ToWorld(pose, s_.com_B), s_.gravity, s_.max_grip_force);
   }
 
   // Rotation (CCW, rad) about the pivot until the next vertex lands on the ground:

@@ -294,7 +294,9 @@ struct Model::Impl {
                       problem.gripper.max_grip_force)) {
         continue;
       }
-      best = std::max(best, Margin({c_under, c_other}, pose));
+      bool robust = true;
+      for (const Contact& aside : LiftPushesAside(c_other)) robust = robust && Margin({c_under, aside}, pose) >= -kMarginTol;
+      if (robust) best = std::max(best, Margin({c_under, c_other}, pose));
     }
     return best;
   }

@@ -3,6 +3,7 @@
 // tolerances that decide contact and equilibrium, the nominal speeds that time
 // waypoints, and two angle helpers. Private to src/planning.
 
+#include <array>
 #include <cmath>
 
 #include "tippick/mechanics/grip_force.h"
@@ -24,6 +25,24 @@ inline double Wrap(double a) {
 
 /// Direction of v, rad.
 inline double Angle(const Vec2& v) { return std::atan2(v.y(), v.x()); }
+
+/// m: how far a finger's real contact may be from its planned one along the face (the
+/// outline and the arm are known no better). A lift that the under finger's friction
+/// and the other finger's plain push hold counts only with the push this far to either
+/// side as well (LiftPushesAside). Without it, two fingers exactly across parallel
+/// faces (delta equal to the width) pass: their planned points are 0.2-0.5 nm apart
+/// along the face, a lever that only a force of ~1e9 N could use; in truth the object
+/// then hangs on the fingers squeezing it.
+inline constexpr double kContactPlacement = 1e-4;
+
+/// `other` with its point moved kContactPlacement along its face, each way.
+inline std::array<Contact, 2> LiftPushesAside(const Contact& other) {
+  const Vec2 along(-other.n_W.y(), other.n_W.x());
+  std::array<Contact, 2> out{other, other};
+  out[0].p_W += kContactPlacement * along;
+  out[1].p_W -= kContactPlacement * along;
+  return out;
+}
 
 /// The lift's force bound (GripperSpec::max_grip_force): the gentlest distribution
 /// holding the object on the two fingers, both with friction mu_finger, needs at most

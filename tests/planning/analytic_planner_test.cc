@@ -9,6 +9,7 @@
 #include "tippick/io/object_file.h"
 #include "tippick/io/plan_file.h"
 #include "tippick/mechanics/antipodal.h"
+#include "tippick/mechanics/grip_force.h"
 #include "tippick/planning/collision.h"
 #include "tippick/planning/verify.h"
 
@@ -256,6 +257,54 @@ TEST_CASE("a grip force bound keeps lifts that need more force between the finge
   PlanningProblem bad = free_problem;
   bad.gripper.max_grip_force = 0.0;
   CHECK_THROWS_AS(PlanAnalytic(bad), InputError);
+}
+
+// The lifted waypoints' forces when finger 2 only pushes (no friction), the lift model
+// of the planners: min total normal force by CGAL's exact LP; +infinity when nothing
+// balances (finger 2's push then has no lever about finger 1).
+double LiftForceFinger2Frictionless(const Plan& plan) {
+  double worst = 0;
+  for (const Waypoint& w : plan.waypoints) {
+    if (plan.steps[static_cast<std::size_t>(w.step)].kind != "lift") continue;
+    std::vector<Contact> fingers;
+    for (const PlanContact& c : w.contacts) {
+      if (c.with == "finger1") fingers.push_back(Contact{c.point, c.normal, plan.mu_finger});
+    }
+    for (const PlanContact& c : w.contacts) {
+      if (c.with == "finger2") fingers.push_back(Contact{c.point, c.normal, 0.0});
+    }
+    REQUIRE(fingers.size() == 2);
+    worst = std::max(worst, MinimumNormalForceLP(fingers, {true, true}, plan.mass, ToWorld(w.object_pose, plan.com),
+                                                 plan.gravity));
+  }
+  return worst;
+}
+
+TEST_CASE("fingers straight across parallel faces give the push no lever: not a squeeze-free lift",
+          "[planner][lever]") {
+  // A bottle with a 40 mm cap (the bundled water bottle's outline). With delta the
+  // cap's width, the fingers sit straight across it; the planned points are a fraction
+  // of a nanometre apart along the faces. Finger 2's push then cannot balance the body
+  // hanging 100 mm beyond, whatever force it has; the lift holds only by squeezing.
+  const ObjectModel bottle = MakeObject("bottle", {{0, 0}, {0.07, 0}, {0.07, 0.165}, {0.055, 0.19}, {0.055, 0.215},
+                                                   {0.015, 0.215}, {0.015, 0.19}, {0, 0.165}},
+                                        0.19);
+  AnalyticPlanInfo across_info;
+  const Plan across = PlanAnalytic(MakeProblem(bottle, 0.04, 0.6), {}, &across_info);
+  REQUIRE(across.status == "solved");
+  CHECK_FALSE(across_info.squeeze_free);  // the paper's model, and `tippick plan` says so
+  CHECK(VerifyRoundTrip(across).valid);
+  // Half a millimetre wider, the fingers sit on a chord 9 degrees off the faces'
+  // normal: a lever of 6 mm, and the exact LP finds finite forces.
+  AnalyticPlanInfo chord_info;
+  const Plan chord = PlanAnalytic(MakeProblem(bottle, 0.0405, 0.6), {}, &chord_info);
+  REQUIRE(chord.status == "solved");
+  CHECK(chord_info.squeeze_free);
+  CHECK(VerifyRoundTrip(chord).valid);
+  const double weight = chord.mass * chord.gravity;
+  const double force = LiftForceFinger2Frictionless(chord);
+  CHECK(std::isfinite(force));
+  CHECK(force < 100 * weight);
 }
 
 TEST_CASE("friction too low for the grasp: infeasible, never a wrong plan", "[planner]") {
