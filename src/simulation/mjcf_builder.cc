@@ -36,9 +36,9 @@ void CheckSettings(const SimulationSettings& s) {
     ThrowInvalidData("simulation settings: timestep, time constants, masses and thickness must be "
                      "positive, impratio >= 1");
   if (!(s.mount_stiffness > 0) || !(s.mount_dampratio >= 0) || !(s.spacing_stiffness >= 0) ||
-      !(s.mount_mass > 0))
+      !(s.mount_rotation_stiffness >= 0) || !(s.mount_mass > 0))
     ThrowInvalidData("simulation settings: mount stiffness and mass must be positive, damping ratio "
-                     "and spacing stiffness non-negative");
+                     "and spacing and rotation stiffness non-negative");
 }
 
 }  // namespace

@@ -78,7 +78,9 @@ struct PhysicsScene::Impl {
   bool kinematic = false;
   bool compliant = false;
   double mount_k = 0, mount_c = 0;        // per finger, N/m and N s/m
-  double coupling_k = 0, coupling_c = 0;  // on the relative displacement
+  double coupling_k = 0, coupling_c = 0;  // on the relative displacement along the finger line
+  double rotation_k = 0;                  // N m/rad: the mount's stiffness against turning the gripper
+  double mount_dampratio = 0;
   std::array<Vec2, 2> target{Vec2::Zero(), Vec2::Zero()};
   std::array<Vec2, 2> target_velocity{Vec2::Zero(), Vec2::Zero()};
   std::array<Vec2, 2> finger_start{Vec2::Zero(), Vec2::Zero()};
@@ -131,6 +133,8 @@ PhysicsScene::PhysicsScene(const SceneSpec& spec, const SimulationSettings& sett
     s.coupling_k = std::max(0.0, settings.spacing_stiffness - s.mount_k / 2);
     const double relative_k = s.mount_k + 2 * s.coupling_k;
     s.coupling_c = (2 * settings.mount_dampratio * std::sqrt(relative_k * s.finger_mass) - s.mount_c) / 2;
+    s.rotation_k = settings.mount_rotation_stiffness;
+    s.mount_dampratio = settings.mount_dampratio;
   }
   for (int i = 0; i < s.nfingers; ++i) {
     const std::string name = "finger" + std::to_string(i);
@@ -192,22 +196,44 @@ void PhysicsScene::Step() {
   // acts on the velocity error, so a finger moving with its path has no lag), plus an
   // optional spring on the two fingers' relative displacement.
   std::array<Vec2, 2> error{Vec2::Zero(), Vec2::Zero()}, rate{Vec2::Zero(), Vec2::Zero()};
+  std::array<Vec2, 2> position{Vec2::Zero(), Vec2::Zero()};
   if (s.compliant) {
     for (int i = 0; i < s.nfingers; ++i) {
       const Vec2 q(s.d->qpos[s.m->jnt_qposadr[s.m->dof_jntid[s.finger_dof_x[i]]]],
                    s.d->qpos[s.m->jnt_qposadr[s.m->dof_jntid[s.finger_dof_y[i]]]]);
       const Vec2 v(s.d->qvel[s.finger_dof_x[i]], s.d->qvel[s.finger_dof_y[i]]);
-      error[i] = s.target[i] - (s.finger_start[i] + q);
+      position[i] = s.finger_start[i] + q;
+      error[i] = s.target[i] - position[i];
       rate[i] = s.target_velocity[i] - v;
     }
-    // The spacing spring acts along the line between the two targets.
+    // The spacing spring measures the change of distance along the line between the two
+    // targets and pushes along the line between the fingers as they are: the gripper's
+    // structure, whose squeeze puts no moment on the arm. Across the targets' line,
+    // a relative displacement r of the fingers turns the gripper by r / d: the two mount
+    // springs alone resist that with mount_k d^2 / 2 N m/rad, and a spring on r of
+    // (rotation_k - mount_k d^2 / 2) / d^2 (negative for wide grippers) makes it
+    // rotation_k. The relative mode across keeps stiffness mount_k + 2 turn_k =
+    // 2 rotation_k / d^2 > 0.
     Vec2 u = s.nfingers == 2 ? Vec2(s.target[1] - s.target[0]) : Vec2::Zero();
-    if (u.norm() > 1e-9) u.normalize(); else u.setZero();
+    const double d = u.norm();
+    if (d > 1e-9) u /= d; else u.setZero();
+    const Vec2 n(-u.y(), u.x());
+    Vec2 along = s.nfingers == 2 ? Vec2(position[1] - position[0]) : Vec2::Zero();
+    if (along.norm() > 1e-9) along.normalize(); else along = u;
+    double turn_k = 0, turn_c = 0;
+    if (s.nfingers == 2 && d > 1e-9 && s.rotation_k > 0) {
+      turn_k = (s.rotation_k - s.mount_k * d * d / 2) / (d * d);
+      turn_c = (2 * s.mount_dampratio * std::sqrt((s.mount_k + 2 * turn_k) * s.finger_mass) - s.mount_c) / 2;
+    }
     for (int i = 0; i < s.nfingers; ++i) {
       Vec2 f = s.mount_k * error[i] + s.mount_c * rate[i];
       if (s.nfingers == 2 && s.coupling_k > 0) {
         const int j = 1 - i;
-        f += (s.coupling_k * (error[i] - error[j]).dot(u) + s.coupling_c * (rate[i] - rate[j]).dot(u)) * u;
+        f += (s.coupling_k * (error[i] - error[j]).dot(u) + s.coupling_c * (rate[i] - rate[j]).dot(u)) * along;
+      }
+      if (turn_k != 0) {
+        const int j = 1 - i;
+        f += (turn_k * (error[i] - error[j]).dot(n) + turn_c * (rate[i] - rate[j]).dot(n)) * n;
       }
       s.d->qfrc_applied[s.finger_dof_x[i]] += f.x();
       s.d->qfrc_applied[s.finger_dof_y[i]] += f.y();

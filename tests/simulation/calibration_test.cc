@@ -236,6 +236,44 @@ TEST_CASE("an object held in a verified two-finger equilibrium grasp does not sl
   CHECK(contacts.finger_contacts[1] > 0);
 }
 
+TEST_CASE("the compliant mount turns the gripper by the load's moment over its rotation stiffness",
+          "[simulation][calibration]") {
+  // At rest the springs carry the contact forces, acting at the finger centres (the
+  // finger bodies only slide: the torque of a finger's friction about its own centre
+  // goes to the world). Their moment M about the fingers' midpoint turns the finger
+  // line by M / K, K = mount_rotation_stiffness, or mount_stiffness d^2 / 2 for the two
+  // finger springs alone (K = 0); the spacing spring acts along the line and adds none.
+  const HeldGrasp grasp = ContainerGrasp(1.0);
+  const Vec2 f1 = grasp.spec.fingers[0], f2 = grasp.spec.fingers[1];
+  const double d = (f2 - f1).norm();
+  const double weight = grasp.spec.object.mass * kG;
+  struct Case {
+    double rotation_stiffness;
+    double expected_k;
+  };
+  const SimulationSettings defaults;
+  for (const Case c : {Case{0.0, defaults.mount_stiffness * d * d / 2}, Case{defaults.mount_rotation_stiffness,
+                       defaults.mount_rotation_stiffness}, Case{30.0, 30.0}}) {
+    SimulationSettings settings;
+    settings.mount_rotation_stiffness = c.rotation_stiffness;
+    PhysicsScene scene(grasp.spec, settings);
+    scene.Advance(2.0);
+    const Vec2 now = scene.FingerPosition(1) - scene.FingerPosition(0);
+    const double turn = std::atan2(Cross(f2 - f1, now), (f2 - f1).dot(now));
+    const Vec2 middle = 0.5 * (scene.FingerPosition(0) + scene.FingerPosition(1));
+    const ContactReport contacts = scene.Contacts();
+    double moment = 0;  // CCW positive
+    for (int i = 0; i < 2; ++i) moment += Cross(scene.FingerPosition(i) - middle, Vec2(-contacts.finger_force[i]));
+    // The fingers carry the whole weight.
+    CHECK((contacts.finger_force[0] + contacts.finger_force[1] - Vec2(0, weight)).norm() < 0.01 * weight);
+    std::printf("mount rotation stiffness %.3g N m/rad (d = %.1f mm): turned %.4g rad, M / K = %.4g rad\n",
+                c.expected_k, d * 1e3, turn, moment / c.expected_k);
+    REQUIRE(std::abs(moment) > 0.05);
+    CHECK(std::abs(scene.ObjectVelocity().z()) < 1e-3);
+    CHECK(turn == Approx(moment / c.expected_k).epsilon(0.01));
+  }
+}
+
 TEST_CASE("the same grasp with frictionless fingers lets go", "[simulation][calibration]") {
   // (Low but non-zero friction is not enough: the container's 2.7 degree taper wedges
   // between rigid fingers once friction exceeds tan 2.7 deg = 0.047.)

@@ -37,7 +37,7 @@ TEST_CASE("noise-free verified picks and places of bundled objects succeed", "[s
   for (const Case c : {Case{"beverage_container", 0.059, "rubber", "pick"},
                        Case{"beverage_container", 0.059, "rubber", "place"},
                        Case{"oil_can", 0.0605, "rubber", "pick"},
-                       Case{"bottle_brush", 0.050, "rubber", "pick"},
+                       Case{"bottle_brush", 0.051, "rubber", "pick"},
                        Case{"metal_bar", 0.0255, "rubber", "pick"},  // parallel faces, zero clearance
                        Case{"wool_spool", 0.056, "rubber", "pick"},
                        Case{"potato_chip_carton", 0.0605, "mdf", "place"},
@@ -48,7 +48,11 @@ TEST_CASE("noise-free verified picks and places of bundled objects succeed", "[s
                        Case{"pasta_carton", 0.0755, "carpet", "pick"},
                        // cantilevers that sag on the compliant mount and hold
                        Case{"beverage_container_50ml", 0.059, "rubber", "pick"},
-                       Case{"beverage_container_50ml", 0.059, "mdf", "place"}}) {
+                       Case{"beverage_container_50ml", 0.059, "mdf", "place"},
+                       // lifts by the cap, on a chord of its sides (8-11 degrees): 9-10 x
+                       // the weight between the fingers, on the mount's 7.5 N m/rad
+                       Case{"water_bottle", 0.0405, "carpet", "pick"},
+                       Case{"soap_container", 0.0255, "carpet", "pick"}}) {
     INFO(c.object << " " << c.task << " on " << c.surface);
     const Plan plan = BundledPlan(c.object, c.delta, c.surface, c.task);
     const SimulationResult r = SimulatePlan(plan);
@@ -58,6 +62,20 @@ TEST_CASE("noise-free verified picks and places of bundled objects succeed", "[s
     if (std::string(c.task) == "pick") CHECK(r.final_height >= 0.005);
     CHECK(r.sim_time > plan.waypoints.back().t);
   }
+}
+
+TEST_CASE("a cap lift needs a mount that resists turning: the finger springs alone let it sag", "[simulation]") {
+  // The water bottle hangs 100 mm beyond the fingers on its cap. The two 3 kN/m finger
+  // springs, 48.4 mm apart, alone resist the gripper turning with 3.5 N m/rad; the
+  // default mount with 7.5 (docs/simulation.md).
+  const Plan plan = BundledPlan("water_bottle", 0.0405, "carpet");
+  RequireSuccess(SimulatePlan(plan));
+  SimulationSettings springs_alone;
+  springs_alone.mount_rotation_stiffness = 0.0;
+  const SimulationResult sagged = SimulatePlan(plan, springs_alone);
+  CHECK_FALSE(sagged.success);
+  CHECK(sagged.reason == FailureReason::kSlippedOutOfGrasp);
+  CHECK(sagged.final_height < springs_alone.min_final_height);
 }
 
 TEST_CASE("cartons on a chord: both fingers on them wedge them, the idle finger standing off picks them",

@@ -41,6 +41,9 @@ struct SimulationSettings {
   double mount_dampratio = 1.0;        ///< kCompliant: damping ratio of that spring with finger_mass
   double spacing_stiffness = 1.0e5;    ///< kCompliant: N/m, force between the fingers per unit change of
                                        ///< their distance (the gripper's own structure; >= mount_stiffness / 2)
+  double mount_rotation_stiffness = 7.5; ///< kCompliant: N m/rad, the mount against turning the gripper in the
+                                       ///< plane, whatever the finger distance d (0: the two finger springs
+                                       ///< alone, mount_stiffness d^2 / 2)
   double mount_mass = 0.1;             ///< kCompliant: kg, each finger body (weight compensated)
   double drive_timeconst = 0.001;      ///< solref[0] of the mocap connect constraint, s
   std::array<double, 5> drive_solimp{0.999, 0.9999, 0.001, 0.5, 2.0};  ///< its solimp
