@@ -8,7 +8,9 @@
 # 0.5 mm steps from 20 to 150 mm whose plan does NOT rely on the fingers squeezing
 # (no "NOTE: relies on the fingers squeezing" from `tippick plan`; re-checked after
 # the gripper body became checked against the ground: rows 4 and 24 moved to 50 and
-# 72 mm, rows 30 and 31 have no such delta and keep 34.5 mm). The DVD and the
+# 72 mm, rows 30 and 31 have no such delta and keep 34.5 mm; re-checked when the lift
+# had to hold with finger 2's contact 0.1 mm to either side: rows 4, 28 and 33 moved to
+# 51, 40.5 and 25.5 mm). The DVD and the
 # index cards (14 and 16 mm thick) solve only below 20 mm, so their sweep went on
 # down from 10 mm. Finger friction and rest edge are the object files' (0.5; edge 0
 # for polygons, the planner's choice for meshes). Comment per case: table row,
@@ -26,8 +28,8 @@ cases:
   - {name: aluminium_8020_rubber_pick, object: ../objects/aluminium_8020.yaml, delta: 0.0255, surface: rubber}
   # row 3: #3 Metal bar, picking, DD arm, rubber: 5/5; delta 25.5 mm
   - {name: metal_bar_rubber_pick, object: ../objects/metal_bar.yaml, delta: 0.0255, surface: rubber}
-  # row 4: #4 Bottle brush, picking, DD arm, rubber: 2/5; delta 50 mm; smaller deltas that solve (from 39 mm) need squeezing
-  - {name: bottle_brush_rubber_pick, object: ../objects/bottle_brush.yaml, delta: 0.0500, surface: rubber}
+  # row 4: #4 Bottle brush, picking, DD arm, rubber: 2/5; delta 51 mm; smaller deltas that solve (from 39 mm) need squeezing (50 mm: its faces exactly delta apart, re-checked with the lift's 0.1 mm contact placement)
+  - {name: bottle_brush_rubber_pick, object: ../objects/bottle_brush.yaml, delta: 0.0510, surface: rubber}
   # row 5: #5 Oil can, picking, DD arm, rubber: 1/5; delta 60.5 mm; smaller deltas that solve (from 60 mm) need squeezing
   - {name: oil_can_rubber_pick, object: ../objects/oil_can.yaml, delta: 0.0605, surface: rubber}
   # row 6: #6 Potato chip carton, picking, DD arm, rubber: 3/5; delta 60.5 mm; smaller deltas that solve (from 60 mm) need squeezing
@@ -74,8 +76,8 @@ cases:
   - {name: wool_spool_rubber_pick, object: ../objects/wool_spool.yaml, delta: 0.056, surface: rubber}
   # row 27: #13 Milk carton, picking, DD arm, rubber: 1/5; delta 70.5 mm; smaller deltas that solve (from 53 mm) need squeezing
   - {name: milk_carton_rubber_pick, object: ../objects/milk_carton.yaml, delta: 0.0705, surface: rubber}
-  # row 28: #14 Water bottle, picking, Sawyer, carpet: 4/5; delta 40 mm
-  - {name: water_bottle_carpet_pick, object: ../objects/water_bottle.yaml, delta: 0.04, surface: carpet}
+  # row 28: #14 Water bottle, picking, Sawyer, carpet: 4/5; delta 40.5 mm; 40 mm (the cap's width) needs squeezing
+  - {name: water_bottle_carpet_pick, object: ../objects/water_bottle.yaml, delta: 0.0405, surface: carpet}
   # row 29: #15 Conic glass container, picking, Sawyer, carpet: 4/5; delta 66 mm; smaller deltas that solve (from 60.5 mm) need squeezing
   - {name: conic_glass_container_carpet_pick, object: ../objects/conic_glass_container.yaml, delta: 0.066, surface: carpet}
   # row 30: #16 ABS cone, picking, DD arm, carpet: 3/5; delta 34.5 mm; smaller deltas that solve (from 20 mm) need squeezing; since the gripper body is checked against the ground no delta in 10..150 mm plans it without squeezing: the analytic planner plans it in the paper's model (NOTE), the OMPL planners (never squeezing) do not
@@ -84,7 +86,7 @@ cases:
   - {name: abs_cone_carpet_pick_sawyer, object: ../objects/abs_cone.yaml, delta: 0.0345, surface: carpet}
   # row 32: #17 Pasta carton, picking, Sawyer, carpet: 4/5; delta 75.5 mm; smaller deltas that solve (from 75 mm) need squeezing
   - {name: pasta_carton_carpet_pick, object: ../objects/pasta_carton.yaml, delta: 0.0755, surface: carpet}
-  # row 33: #18 Soap container, picking, Sawyer, carpet: 4/5; delta 25 mm
-  - {name: soap_container_carpet_pick, object: ../objects/soap_container.yaml, delta: 0.025, surface: carpet}
+  # row 33: #18 Soap container, picking, Sawyer, carpet: 4/5; delta 25.5 mm; 25 mm (the cap's width) needs squeezing
+  - {name: soap_container_carpet_pick, object: ../objects/soap_container.yaml, delta: 0.0255, surface: carpet}
   # row 34: #19 Aluminum foil carton, picking, Sawyer, carpet: 2/5; delta 45.5 mm; smaller deltas that solve (from 45 mm) need squeezing
   - {name: aluminum_foil_carton_carpet_pick, object: ../objects/aluminum_foil_carton.yaml, delta: 0.0455, surface: carpet}
