@@ -132,6 +132,28 @@ TEST_CASE("while tipping, the finger the object does not need stands off its fac
   }
 }
 
+TEST_CASE("where no squeeze-free plan stands the idle finger off, one with both fingers on comes first",
+          "[planner][standoff]") {
+  // The held-out hexagonal prism (across flats 34.6 mm) at 35 mm: with the standoff
+  // the procedure finds only the paper's model; with both fingers on the prism while
+  // it tips, a squeeze-free plan. The planner takes that before the paper's model.
+  const ObjectModel prism =
+      ReadObjectFile(std::string(TIPPICK_TEST_DATA_DIR) + "/objects/hex_prism_mm.yaml", BundledSurfaces());
+  const PlanningProblem problem = MakeProblem(prism, 0.035, 0.6, 0.5);
+  AnalyticPlannerOptions touching_options;
+  touching_options.tip_clearance = 0.0;
+  AnalyticPlanInfo touching_info, info;
+  Plan touching = PlanAnalytic(problem, touching_options, &touching_info);
+  REQUIRE(touching.status == "solved");
+  REQUIRE(touching_info.squeeze_free);
+  Plan plan = PlanAnalytic(problem, {}, &info);  // the default standoff, 0.2 mm
+  REQUIRE(plan.status == "solved");
+  CHECK(info.squeeze_free);
+  CHECK(VerifyRoundTrip(plan).valid);
+  touching.planning_time_s = plan.planning_time_s = 0.0;
+  CHECK(PlanToJson(plan) == PlanToJson(touching));
+}
+
 TEST_CASE("same problem, same plan file byte for byte (timing aside)", "[planner]") {
   Plan a = PlanAnalytic(MakeProblem(Container(), 0.06));
   Plan b = PlanAnalytic(MakeProblem(Container(), 0.06));
