@@ -1197,8 +1197,9 @@ Plan PlanAnalytic(const PlanningProblem& problem, const AnalyticPlannerOptions& 
   AnalyticPlanInfo second_info;
   Plan second = PlanAnalyticWith(problem, touching, &second_info);
   const double both_times = first.planning_time_s + second.planning_time_s;
-  Plan& chosen = second.status == "solved" && second_info.squeeze_free ? second : first;
-  if (info != nullptr && chosen.status == "solved") *info = &chosen == &second ? second_info : first_info;
+  const bool take_second = second.status == "solved" && second_info.squeeze_free;
+  Plan& chosen = take_second ? second : first;
+  if (info != nullptr && chosen.status == "solved") *info = take_second ? second_info : first_info;
   chosen.planning_time_s = both_times;
   return chosen;
 }

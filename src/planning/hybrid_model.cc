@@ -294,8 +294,11 @@ struct Model::Impl {
                       problem.gripper.max_grip_force)) {
         continue;
       }
+      // The push must hold with its contact a little to either side (quasistatic.h).
       bool robust = true;
-      for (const Contact& aside : LiftPushesAside(c_other)) robust = robust && Margin({c_under, aside}, pose) >= -kMarginTol;
+      for (const Contact& aside : LiftPushesAside(c_other)) {
+        robust = robust && Margin({c_under, aside}, pose) >= -kMarginTol;
+      }
       if (robust) best = std::max(best, Margin({c_under, c_other}, pose));
     }
     return best;

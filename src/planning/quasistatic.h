@@ -31,8 +31,8 @@ inline double Angle(const Vec2& v) { return std::atan2(v.y(), v.x()); }
 /// and the other finger's plain push hold counts only with the push this far to either
 /// side as well (LiftPushesAside). Without it, two fingers exactly across parallel
 /// faces (delta equal to the width) pass: their planned points are 0.2-0.5 nm apart
-/// along the face, a lever that only a force of ~1e9 N could use; in truth the object
-/// then hangs on the fingers squeezing it.
+/// along the face, a lever that only a force of 1e8-1e9 N could use; in truth the
+/// object then hangs on the fingers squeezing it.
 inline constexpr double kContactPlacement = 1e-4;
 
 /// `other` with its point moved kContactPlacement along its face, each way.
