@@ -38,6 +38,8 @@ struct SimulateOptions {
   std::string noise = "paper";
   std::uint64_t seed = 1;
   double time_scale = 1.0;
+  double mount_stiffness = SimulationSettings{}.mount_stiffness;                    // N/m
+  double mount_rotation_stiffness = SimulationSettings{}.mount_rotation_stiffness;  // N m/rad
   std::optional<double> max_grip_force;
   int threads = 0;  // 0: one per core
   bool json = false;
@@ -68,10 +70,13 @@ void ClearProgress() {
   if (isatty(2)) std::cerr << "\r" << std::string(100, ' ') << "\r" << std::flush;
 }
 
-// Settings of the replay: the calibrated defaults, the plan stretched in time.
+// Settings of the replay: the calibrated defaults, the plan stretched in time, the
+// arm's stiffness where the user has measured it.
 SimulationSettings Settings(const SimulateOptions& o) {
   SimulationSettings s;
   s.time_scale = o.time_scale;
+  s.mount_stiffness = o.mount_stiffness;
+  s.mount_rotation_stiffness = o.mount_rotation_stiffness;
   return s;
 }
 
@@ -270,6 +275,12 @@ int RunSimulate(const SimulateOptions& o) {
   if (o.screen > 0 && o.suite.empty()) throw CLI::ValidationError("--screen", "needs --suite");
   if (o.threads < 0) throw CLI::ValidationError("--threads", "must be >= 0 (0: one per core)");
   if (!(o.time_scale >= 1.0 && o.time_scale <= 100.0)) throw CLI::ValidationError("--time-scale", "must be in [1, 100]");
+  // The mount's springs act explicitly on 0.1 kg finger bodies at a 0.5 ms step; within
+  // these bounds every mode stays stable (docs/simulation.md).
+  if (!(o.mount_stiffness >= 100.0 && o.mount_stiffness <= 1.0e5))
+    throw CLI::ValidationError("--mount-stiffness", "must be in [100, 100000] N/m");
+  if (!(o.mount_rotation_stiffness >= 0.0 && o.mount_rotation_stiffness <= 100.0))
+    throw CLI::ValidationError("--mount-rotation-stiffness", "must be in [0, 100] N m/rad (0: the finger springs alone)");
   if (o.max_grip_force && o.suite.empty()) throw CLI::ValidationError("--max-grip-force", "needs --suite");
   if (o.max_grip_force && !(*o.max_grip_force > 0.0)) throw CLI::ValidationError("--max-grip-force", "must be > 0 N");
   const std::vector<std::string>& names = OmplPlannerNames();
@@ -305,6 +316,11 @@ void RegisterSimulate(CLI::App& app, int& exit_code) {
                 "(docs/simulation.md)");
   c->add_option("--seed", o->seed, "random seed of the noise (default 1)");
   c->add_option("--time-scale", o->time_scale, "play the plan this many times slower (default 1)");
+  c->add_option("--mount-stiffness", o->mount_stiffness,
+                "the arm's stiffness at each finger, in the plane, N/m (default 3000; an estimate: set your arm's)");
+  c->add_option("--mount-rotation-stiffness", o->mount_rotation_stiffness,
+                "the arm's stiffness against turning the gripper, N m/rad (default 7.5; 0: the finger springs "
+                "alone)");
   c->add_option("--threads", o->threads,
                 "trials run on this many threads (default 0: one per core; 1: one after another); "
                 "the results do not depend on it");

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <mutex>
+#include <sstream>
 #include <stdexcept>
 
 #include "simulation/mjcf_builder.h"
@@ -135,6 +136,26 @@ PhysicsScene::PhysicsScene(const SceneSpec& spec, const SimulationSettings& sett
     s.coupling_c = (2 * settings.mount_dampratio * std::sqrt(relative_k * s.finger_mass) - s.mount_c) / 2;
     s.rotation_k = settings.mount_rotation_stiffness;
     s.mount_dampratio = settings.mount_dampratio;
+    // The springs act explicitly, with damping ratio mount_dampratio: a mode of angular
+    // frequency w is integrated stably at timestep h only while 2 zeta w h < 2, so the
+    // stiffest mode is kept to w h <= 0.75 (the default model's spacing mode: 0.71).
+    // That mode is the fingers' distance, or, for a stiff wrist on close fingers, the
+    // turn across their line (relative stiffness 2 rotation_k / d^2).
+    double relative_across = 0.0;
+    if (spec.fingers.size() == 2) {
+      const double d = (spec.fingers[1] - spec.fingers[0]).norm();
+      if (d > 1e-9) relative_across = 2 * s.rotation_k / (d * d);
+    }
+    const double stiffest = std::max({s.mount_k, relative_k, relative_across});
+    const double wh = std::sqrt(stiffest / s.finger_mass) * settings.timestep;
+    if (wh > 0.75) {
+      std::ostringstream why;
+      why.precision(3);
+      why << "simulation: the finger mount is too stiff for the " << settings.timestep * 1e3 << " ms step: its "
+          << "stiffest mode (" << stiffest << " N/m on " << s.finger_mass << " kg fingers) has w h = " << wh
+          << ", at most 0.75 is stable; lower the mount's rotation stiffness or its stiffness";
+      ThrowInvalidData(why.str());
+    }
   }
   for (int i = 0; i < s.nfingers; ++i) {
     const std::string name = "finger" + std::to_string(i);

@@ -136,6 +136,10 @@ expect 64 "threads" -- simulate "$tmp/sim_plan.json" --threads -1
 expect 65 "wind" -- simulate "$tmp/sim_plan.json" --noise wind=3
 expect 65 "mass" -- simulate "$tmp/sim_plan.json" --noise mass=1.5
 expect 64 "trials" -- simulate "$tmp/sim_plan.json" --trials 0
+expect 64 "mount-stiffness" -- simulate "$tmp/sim_plan.json" --mount-stiffness 0
+expect 64 "mount-rotation-stiffness" -- simulate "$tmp/sim_plan.json" --mount-rotation-stiffness -1
+expect 64 "mount-rotation-stiffness" -- simulate "$tmp/sim_plan.json" --mount-rotation-stiffness 1000
+expect 0 "" -- simulate "$tmp/sim_plan.json" --noise none --mount-stiffness 5000 --mount-rotation-stiffness 10
 expect 64 "suite" -- simulate
 expect 66 "" -- simulate no/such/plan.json
 expect 65 "status" -- simulate "$tmp/none.json"

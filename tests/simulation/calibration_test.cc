@@ -8,6 +8,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "tippick/errors.h"
 #include "tippick/io/object_file.h"
 #include "tippick/planning/analytic_planner.h"
 #include "tippick/simulation/physics.h"
@@ -272,6 +273,24 @@ TEST_CASE("the compliant mount turns the gripper by the load's moment over its r
     CHECK(std::abs(scene.ObjectVelocity().z()) < 1e-3);
     CHECK(turn == Approx(moment / c.expected_k).epsilon(0.01));
   }
+}
+
+TEST_CASE("a mount too stiff for the timestep is refused, not integrated into a blow-up",
+          "[simulation][calibration]") {
+  // Two fingers 22 mm apart (the DVD's): across their line the mount's turn is a
+  // relative stiffness 2 K / d^2 on the 0.1 kg fingers. At K = 50 N m/rad that is
+  // w h = 0.72 at the 0.5 ms step, at K = 70 0.85: past the 0.75 the scene accepts.
+  SceneSpec spec;
+  spec.object = Box(0.014, 0.1, 0.075);
+  spec.fingers = {Vec2(-0.011, 0.05), Vec2(0.011, 0.05)};
+  SimulationSettings settings;
+  settings.mount_rotation_stiffness = 50.0;
+  CHECK_NOTHROW(PhysicsScene(spec, settings));
+  settings.mount_rotation_stiffness = 70.0;
+  CHECK_THROWS_AS(PhysicsScene(spec, settings), InputError);
+  settings = SimulationSettings{};
+  settings.spacing_stiffness = 3.0e5;  // the distance mode: w h = 1.22
+  CHECK_THROWS_AS(PhysicsScene(spec, settings), InputError);
 }
 
 TEST_CASE("the same grasp with frictionless fingers lets go", "[simulation][calibration]") {
