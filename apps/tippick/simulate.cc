@@ -275,8 +275,8 @@ int RunSimulate(const SimulateOptions& o) {
   if (o.screen > 0 && o.suite.empty()) throw CLI::ValidationError("--screen", "needs --suite");
   if (o.threads < 0) throw CLI::ValidationError("--threads", "must be >= 0 (0: one per core)");
   if (!(o.time_scale >= 1.0 && o.time_scale <= 100.0)) throw CLI::ValidationError("--time-scale", "must be in [1, 100]");
-  // The mount's springs act explicitly on 0.1 kg finger bodies at a 0.5 ms step; within
-  // these bounds every mode stays stable (docs/simulation.md).
+  // Plausible arms. The scene itself refuses a mount too stiff for the simulation's
+  // timestep at the plan's finger distance (exit 65; docs/simulation.md).
   if (!(o.mount_stiffness >= 100.0 && o.mount_stiffness <= 1.0e5))
     throw CLI::ValidationError("--mount-stiffness", "must be in [100, 100000] N/m");
   if (!(o.mount_rotation_stiffness >= 0.0 && o.mount_rotation_stiffness <= 100.0))

@@ -85,6 +85,19 @@ struct PhysicsScene::Impl {
   std::array<Vec2, 2> target{Vec2::Zero(), Vec2::Zero()};
   std::array<Vec2, 2> target_velocity{Vec2::Zero(), Vec2::Zero()};
   std::array<Vec2, 2> finger_start{Vec2::Zero(), Vec2::Zero()};
+  // The spring-damper on the fingers' relative displacement across their line that
+  // makes the mount resist a turn with rotation_k for fingers d apart: stiffness
+  // (rotation_k - mount_k d^2 / 2) / d^2, negative for wide grippers, so that the
+  // relative mode across has mount_k + 2 k = 2 rotation_k / d^2; damped at
+  // mount_dampratio like the others. Zero for rotation_k = 0 (the finger springs alone).
+  struct Spring {
+    double k = 0, c = 0;
+  };
+  Spring TurnSpring(double spacing) const {
+    if (nfingers != 2 || !(spacing > 1e-9) || !(rotation_k > 0)) return {};
+    const double k = (rotation_k - mount_k * spacing * spacing / 2) / (spacing * spacing);
+    return {k, (2 * mount_dampratio * std::sqrt((mount_k + 2 * k) * finger_mass) - mount_c) / 2};
+  }
   bool has_force = false;
   Vec2 force_point_B = Vec2::Zero();
   Vec2 force_W = Vec2::Zero();
@@ -140,12 +153,9 @@ PhysicsScene::PhysicsScene(const SceneSpec& spec, const SimulationSettings& sett
     // frequency w is integrated stably at timestep h only while 2 zeta w h < 2, so the
     // stiffest mode is kept to w h <= 0.75 (the default model's spacing mode: 0.71).
     // That mode is the fingers' distance, or, for a stiff wrist on close fingers, the
-    // turn across their line (relative stiffness 2 rotation_k / d^2).
-    double relative_across = 0.0;
-    if (spec.fingers.size() == 2) {
-      const double d = (spec.fingers[1] - spec.fingers[0]).norm();
-      if (d > 1e-9) relative_across = 2 * s.rotation_k / (d * d);
-    }
+    // turn across their line (TurnSpring, at the fingers' first distance).
+    const double d0 = s.nfingers == 2 ? (spec.fingers[1] - spec.fingers[0]).norm() : 0.0;
+    const double relative_across = s.mount_k + 2 * s.TurnSpring(d0).k;
     const double stiffest = std::max({s.mount_k, relative_k, relative_across});
     const double wh = std::sqrt(stiffest / s.finger_mass) * settings.timestep;
     if (wh > 0.75) {
@@ -231,21 +241,16 @@ void PhysicsScene::Step() {
     // targets and pushes along the line between the fingers as they are: the gripper's
     // structure, whose squeeze puts no moment on the arm. Across the targets' line,
     // a relative displacement r of the fingers turns the gripper by r / d: the two mount
-    // springs alone resist that with mount_k d^2 / 2 N m/rad, and a spring on r of
-    // (rotation_k - mount_k d^2 / 2) / d^2 (negative for wide grippers) makes it
-    // rotation_k. The relative mode across keeps stiffness mount_k + 2 turn_k =
-    // 2 rotation_k / d^2 > 0.
+    // springs alone resist that with mount_k d^2 / 2 N m/rad, and TurnSpring on r makes
+    // it rotation_k.
     Vec2 u = s.nfingers == 2 ? Vec2(s.target[1] - s.target[0]) : Vec2::Zero();
     const double d = u.norm();
     if (d > 1e-9) u /= d; else u.setZero();
     const Vec2 n(-u.y(), u.x());
     Vec2 along = s.nfingers == 2 ? Vec2(position[1] - position[0]) : Vec2::Zero();
     if (along.norm() > 1e-9) along.normalize(); else along = u;
-    double turn_k = 0, turn_c = 0;
-    if (s.nfingers == 2 && d > 1e-9 && s.rotation_k > 0) {
-      turn_k = (s.rotation_k - s.mount_k * d * d / 2) / (d * d);
-      turn_c = (2 * s.mount_dampratio * std::sqrt((s.mount_k + 2 * turn_k) * s.finger_mass) - s.mount_c) / 2;
-    }
+    const Impl::Spring turn = s.TurnSpring(d);
+    const double turn_k = turn.k, turn_c = turn.c;
     for (int i = 0; i < s.nfingers; ++i) {
       Vec2 f = s.mount_k * error[i] + s.mount_c * rate[i];
       if (s.nfingers == 2 && s.coupling_k > 0) {
