@@ -41,6 +41,7 @@ struct PlanOptions {
   std::string scene;
   std::string arm;
   bool place = false;
+  bool allow_squeeze = false;
   bool json = false;
   bool list_planners = false;
   bool verbose = false;
@@ -108,7 +109,11 @@ int RunPlan(const PlanOptions& o) {
     AnalyticPlannerOptions options;
     options.tip_clearance = o.tip_clearance;
     options.lift_height = o.lift_height;
+    options.allow_squeeze = o.allow_squeeze;
     plan = PlanAnalytic(problem, options, &info);
+    if (plan.status == "infeasible" && !o.allow_squeeze) {
+      plan.reason += " (squeeze-free plans only; --allow-squeeze also tries the paper's model)";
+    }
     plan.seed = o.seed.value_or(0);
     if (problem.arm && plan.status == "solved") {
       // The paper's procedure assumes an arm that takes any finger pose; say why this
@@ -174,6 +179,9 @@ void RegisterPlan(CLI::App& app, int& exit_code) {
   c->add_option("--tip-clearance", o->tip_clearance,
                 "analytic planner: while tipping, the finger the object does not need stands this far off "
                 "its face, m (default 0.0002; 0: both fingers on the object)");
+  c->add_flag("--allow-squeeze", o->allow_squeeze,
+              "analytic planner: where no squeeze-free plan exists, fall back to the paper's model, whose "
+              "plans may hold only while the fingers squeeze the object (docs/planner.md)");
   c->add_option("--lift-height", o->lift_height,
                 "analytic planner: the lift ends with the object's lowest point this high, m (default 0.020)");
   c->add_option("--rest-edge", o->rest_edge, "resting edge at the start (see inspect)");

@@ -41,6 +41,7 @@ struct SimulateOptions {
   double mount_stiffness = SimulationSettings{}.mount_stiffness;                    // N/m
   double mount_rotation_stiffness = SimulationSettings{}.mount_rotation_stiffness;  // N m/rad
   std::optional<double> max_grip_force;
+  bool allow_squeeze = false;
   int threads = 0;  // 0: one per core
   bool json = false;
 };
@@ -133,8 +134,12 @@ std::vector<std::optional<PaperRow>> PaperRows(const BenchSuite& suite, const st
   return out;
 }
 
-Plan PlanCase(const PlanningProblem& problem, const std::string& planner, std::uint64_t seed) {
-  if (planner == "analytic") return PlanAnalytic(problem, AnalyticPlannerOptions{});
+Plan PlanCase(const PlanningProblem& problem, const std::string& planner, std::uint64_t seed, bool allow_squeeze) {
+  if (planner == "analytic") {
+    AnalyticPlannerOptions options;
+    options.allow_squeeze = allow_squeeze;
+    return PlanAnalytic(problem, options);
+  }
   OmplPlannerOptions options;
   options.planner = planner.substr(5);
   options.seed = seed;
@@ -150,11 +155,12 @@ struct Candidate {
   std::string planner;
 };
 Candidate ChoosePlan(const PlanningProblem& problem, const std::vector<std::string>& planners, int screen,
-                     const NoiseModel& noise, std::uint64_t seed, const SimulationSettings& settings, int threads) {
+                     const NoiseModel& noise, std::uint64_t seed, const SimulationSettings& settings, int threads,
+                     bool allow_squeeze) {
   std::optional<Candidate> best, first;
   int best_score = -1;
   for (const std::string& planner : planners) {
-    Candidate c{PlanCase(problem, planner, seed), planner};
+    Candidate c{PlanCase(problem, planner, seed, allow_squeeze), planner};
     if (!first) first = c;
     if (c.plan.status != "solved") continue;
     if (planners.size() == 1) return c;
@@ -210,7 +216,7 @@ int RunSuite(const SimulateOptions& o, const NoiseModel& noise, int trials) {
     PlanningProblem problem = LoadBenchCase(c, surfaces);
     if (o.max_grip_force) problem.gripper.max_grip_force = *o.max_grip_force;
     const Candidate chosen =
-        ChoosePlan(problem, planners, o.screen, noise, o.seed + 104729 * k, Settings(o), o.threads);
+        ChoosePlan(problem, planners, o.screen, noise, o.seed + 104729 * k, Settings(o), o.threads, o.allow_squeeze);
     const Plan& plan = chosen.plan;
     row.planner = chosen.planner;
     row.plan_status = plan.status == "solved" ? "solved" : plan.status + ": " + plan.reason;
@@ -241,6 +247,7 @@ int RunSuite(const SimulateOptions& o, const NoiseModel& noise, int trials) {
     for (const std::string& p : planners) planner_text += " " + p;
     planner_text += " by a noise-free replay and " + std::to_string(o.screen) + " noisy screening trials (seeds apart)";
   }
+  if (o.allow_squeeze) planner_text += " (analytic: the paper's model where no squeeze-free plan exists)";
   if (o.max_grip_force) {
     char bound[64];
     std::snprintf(bound, sizeof bound, " (lifts needing at most %g N between the fingers)", *o.max_grip_force);
@@ -282,6 +289,7 @@ int RunSimulate(const SimulateOptions& o) {
   if (!(o.mount_rotation_stiffness >= 0.0 && o.mount_rotation_stiffness <= 100.0))
     throw CLI::ValidationError("--mount-rotation-stiffness", "must be in [0, 100] N m/rad (0: the finger springs alone)");
   if (o.max_grip_force && o.suite.empty()) throw CLI::ValidationError("--max-grip-force", "needs --suite");
+  if (o.allow_squeeze && o.suite.empty()) throw CLI::ValidationError("--allow-squeeze", "needs --suite");
   if (o.max_grip_force && !(*o.max_grip_force > 0.0)) throw CLI::ValidationError("--max-grip-force", "must be > 0 N");
   const std::vector<std::string>& names = OmplPlannerNames();
   if (o.planner != "analytic" &&
@@ -310,6 +318,9 @@ void RegisterSimulate(CLI::App& app, int& exit_code) {
                 "noise-free replay and this many noisy screening trials (default 0: --planner only)");
   c->add_option("--max-grip-force", o->max_grip_force,
                 "with --suite: plan lifts that need at most this total normal force between the fingers, N");
+  c->add_flag("--allow-squeeze", o->allow_squeeze,
+              "with --suite: the analytic planner falls back to the paper's model, which may rely on the "
+              "fingers squeezing, where no squeeze-free plan exists");
   c->add_option("--trials", o->trials, "Monte-Carlo trials (default 10; 1 with --noise none)");
   c->add_option("--noise", o->noise,
                 "none, paper (default), or NAME=VALUE,... of com, mass, mu_ground, mu_finger, finger, torque "

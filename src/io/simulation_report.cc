@@ -140,7 +140,17 @@ std::string SimulationMarkdown(const std::vector<SimulationRow>& rows, const std
          rate(t.paper_place_successes, t.paper_place_trials) + " |\n\n";
   if (t.pick_cases_without_plan + t.place_cases_without_plan > 0) {
     out += "Without a plan, so not in the simulation's rates: " + std::to_string(t.pick_cases_without_plan) +
-           " picking and " + std::to_string(t.place_cases_without_plan) + " placing cases (the paper's column counts them).\n\n";
+           " picking and " + std::to_string(t.place_cases_without_plan) + " placing cases (the paper's column counts them).";
+    // The same rates with every case counted, each case without a plan as that many
+    // failed trials as the planned cases had.
+    int per_case = 0;
+    for (const SimulationRow& r : rows) per_case = std::max(per_case, r.trials);
+    if (per_case > 0) {
+      out += " Counting each as " + std::to_string(per_case) + " failed trials: picking " +
+             rate(t.pick_successes, t.pick_trials + per_case * t.pick_cases_without_plan) + ", placing " +
+             rate(t.place_successes, t.place_trials + per_case * t.place_cases_without_plan) + ".";
+    }
+    out += "\n\n";
   }
   out += "| case | task | surface | paper | simulation | failures | planner | plan |\n|---|---|---|---|---|---|---|---|\n";
   for (const SimulationRow& r : rows) {

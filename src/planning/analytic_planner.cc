@@ -980,9 +980,13 @@ using AcceptFn = std::function<std::optional<std::string>(Attempt&)>;
 // any later run, the first success ending the search. The search then finds the same
 // first Preferred attempt, or none, as without skipping; only `reason` differs, and it
 // goes unused.
-std::optional<Attempt> RunDirection(const Setup& setup, const std::vector<AntipodalPair>& pairs, int rest_i,
-                                    int rest_j, double start_x, const AcceptFn& accept, const Attempt* to_beat,
-                                    std::string* reason) {
+// Which equilibrium criteria a search uses (docs/planner.md): the squeeze-free ones,
+// or the paper's own model.
+enum class Model { kSqueezeFree, kPaper };
+
+std::optional<Attempt> RunDirection(const Setup& setup, Model model, const std::vector<AntipodalPair>& pairs,
+                                    int rest_i, int rest_j, double start_x, const AcceptFn& accept,
+                                    const Attempt* to_beat, std::string* reason) {
   const Vec3 start = RestingPose(setup.polygon, setup.com_B, rest_i, rest_j, start_x);
   if (pairs.empty()) {
     *reason = "no antipodal contact pair at delta = " + Num(setup.delta) + " m with finger friction " +
@@ -992,8 +996,9 @@ std::optional<Attempt> RunDirection(const Setup& setup, const std::vector<Antipo
   // Lift first with finger 1's normal well inside its friction cone (half the cone's
   // angle), so the held object does not depend on the last bit of friction; only if
   // no grasp manages that, anywhere in the cone.
-  // Last, the paper's own model (Lemma 1): both fingers with friction, which may rely
-  // on the fingers squeezing the object; such plans are marked as not squeeze-free.
+  // The paper's own model (Lemma 1), searched on its own (Model::kPaper): both fingers
+  // with friction, which may rely on the fingers squeezing the object; such plans are
+  // marked as not squeeze-free.
   const double alpha = std::atan(setup.mu_finger);
   std::string first_reason;
   bool first_collision = false;
@@ -1002,6 +1007,7 @@ std::optional<Attempt> RunDirection(const Setup& setup, const std::vector<Antipo
   // polygon with many pairs (a finely faceted outline) costs what one pass costs.
   constexpr std::size_t kPairsForExtras = 4;
   for (const Criteria criteria : {Criteria{0.5 * alpha, true}, Criteria{alpha, true}, Criteria{alpha, false}}) {
+    if (criteria.squeeze_free != (model == Model::kSqueezeFree)) continue;
     const bool full_pass = criteria.squeeze_free && criteria.lift_tilt == alpha;
     for (std::size_t rank = 0; rank < pairs.size(); ++rank) {
       if (!full_pass && rank >= kPairsForExtras) break;
@@ -1044,13 +1050,10 @@ std::optional<Attempt> RunDirection(const Setup& setup, const std::vector<Antipo
   return std::nullopt;
 }
 
-
 }  // namespace
 
-namespace {
-
-Plan PlanAnalyticWith(const PlanningProblem& problem, const AnalyticPlannerOptions& options,
-                      AnalyticPlanInfo* info) {
+Plan PlanAnalytic(const PlanningProblem& problem, const AnalyticPlannerOptions& options,
+                  AnalyticPlanInfo* info) {
   const auto clock_start = std::chrono::steady_clock::now();
   ValidateProblem(problem);
   const ObjectModel& object = problem.object;
@@ -1101,22 +1104,30 @@ Plan PlanAnalyticWith(const PlanningProblem& problem, const AnalyticPlannerOptio
   const CollisionWorld world(problem.scene);
   const bool has_obstacles = world.obstacle_count() > 0;
   const double start_x = problem.scene.start_x;
-  for (std::size_t s = 0; s < starts.size(); ++s) {
-    const RestingEdge& rest = starts[s];
-    if (has_obstacles) {
+  if (has_obstacles) {
+    std::vector<RestingEdge> clear;
+    for (std::size_t s = 0; s < starts.size(); ++s) {
       std::vector<Vec2> at_start;
-      const Vec3 pose = RestingPose(poly, object.com, rest.index, rest.end_vertex, start_x);
+      const Vec3 pose = RestingPose(poly, object.com, starts[s].index, starts[s].end_vertex, start_x);
       for (const Vec2& v : poly.vertices()) at_start.push_back(ToWorld(pose, v));
       if (s == 0) {
         ValidateSceneStart(problem.scene, Polygon(at_start));  // the object as placed: bad input
       } else if (world.ObjectCollides(poly, pose)) {
         continue;  // another way to lie there is not available
       }
+      clear.push_back(starts[s]);
     }
-    std::string rest_reasons;
+    starts = clear;
+  }
+
+  // Both tipping directions from one start, with these options and criteria; keeps the
+  // Preferred attempt in `best` (and its steps in `plan`). False when none succeeds,
+  // with the reasons in `why`.
+  auto search = [&](const RestingEdge& rest, const AnalyticPlannerOptions& opts, Model model, std::string* why) {
+    bool found = false;
     for (int dir = 0; dir < 2; ++dir) {
       const bool cw = dir == 1;
-      if ((cw && !options.try_cw) || (!cw && !options.try_ccw)) continue;
+      if ((cw && !opts.try_cw) || (!cw && !opts.try_ccw)) continue;
       if (cw && !mirrored) mirrored.emplace(MirrorPolygon(poly.vertices()));
       const Polygon& mirrored_or_not = cw ? *mirrored : poly;
       const Vec2 com_B = cw ? MirrorX(object.com) : object.com;
@@ -1125,7 +1136,7 @@ Plan PlanAnalyticWith(const PlanningProblem& problem, const AnalyticPlannerOptio
       const int rest_j = cw ? MirrorVertex(rest.index, n) : rest.end_vertex;
       const Setup setup{mirrored_or_not, com_B, object.mass, problem.gravity, problem.gripper.delta,
                         problem.gripper.finger_radius, problem.mu_ground, problem.mu_finger,
-                        problem.gripper.max_grip_force, options,
+                        problem.gripper.max_grip_force, opts,
                         problem.gripper_body, cw, has_obstacles};
       if (cw && !mirrored_pairs) {
         mirrored_pairs = FindAntipodalPairs(setup.polygon, setup.delta, setup.mu_finger);
@@ -1147,10 +1158,10 @@ Plan PlanAnalyticWith(const PlanningProblem& problem, const AnalyticPlannerOptio
       };
       std::string reason;
       const std::optional<Attempt> attempt =
-          RunDirection(setup, direction_pairs, rest_i, rest_j, cw ? -start_x : start_x, accept,
+          RunDirection(setup, model, direction_pairs, rest_i, rest_j, cw ? -start_x : start_x, accept,
                        best ? &*best : nullptr, &reason);
       if (!attempt) {
-        rest_reasons += std::string(rest_reasons.empty() ? "" : "; ") + (cw ? "cw: " : "ccw: ") + reason;
+        *why += std::string(why->empty() ? "" : "; ") + (cw ? "cw: " : "ccw: ") + reason;
         continue;
       }
       if (!best || Preferred(*attempt, *best)) {
@@ -1158,10 +1169,30 @@ Plan PlanAnalyticWith(const PlanningProblem& problem, const AnalyticPlannerOptio
         plan.steps = candidate.steps;
         plan.waypoints = candidate.waypoints;
       }
+      found = true;
     }
-    if (best) break;
+    return found;
+  };
+
+  // Squeeze-free, start by start (the object's bottom first). The idle finger's
+  // standoff is preferred, not required: where no squeeze-free plan from a start stands
+  // it off (the hexagonal prisms of tests/data), one with both fingers on the object
+  // while it tips is tried from that start before the next start.
+  AnalyticPlannerOptions touching = options;
+  touching.tip_clearance = 0.0;
+  for (const RestingEdge& rest : starts) {
+    std::string rest_reasons, unused;
+    if (search(rest, options, Model::kSqueezeFree, &rest_reasons)) break;
+    if (options.tip_clearance > 0 && search(rest, touching, Model::kSqueezeFree, &unused)) break;
     reasons += std::string(reasons.empty() ? "" : " | ") + "resting on edge " + std::to_string(rest.index) +
                ": " + rest_reasons;
+  }
+  // Only then, and only when allowed, the paper's model, which may rest on squeezing.
+  if (!best && options.allow_squeeze) {
+    for (const RestingEdge& rest : starts) {
+      std::string unused;
+      if (search(rest, options, Model::kPaper, &unused)) break;
+    }
   }
   if (info != nullptr && best) {
     *info = AnalyticPlanInfo{best->criteria.squeeze_free, best->criteria.lift_tilt, best->antipodal_margin,
@@ -1176,32 +1207,6 @@ Plan PlanAnalyticWith(const PlanningProblem& problem, const AnalyticPlannerOptio
   plan.planning_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
   return plan;
-}
-
-}  // namespace
-
-// The idle finger's standoff is preferred, not required: where no squeeze-free plan
-// stands it off (the hexagonal prisms of tests/data), one with both fingers on the
-// object while tipping comes before the paper's model.
-Plan PlanAnalytic(const PlanningProblem& problem, const AnalyticPlannerOptions& options,
-                  AnalyticPlanInfo* info) {
-  AnalyticPlanInfo first_info;
-  Plan first = PlanAnalyticWith(problem, options, &first_info);
-  const bool squeeze_free = first.status == "solved" && first_info.squeeze_free;
-  if (squeeze_free || !(options.tip_clearance > 0)) {
-    if (info != nullptr && first.status == "solved") *info = first_info;
-    return first;
-  }
-  AnalyticPlannerOptions touching = options;
-  touching.tip_clearance = 0.0;
-  AnalyticPlanInfo second_info;
-  Plan second = PlanAnalyticWith(problem, touching, &second_info);
-  const double both_times = first.planning_time_s + second.planning_time_s;
-  const bool take_second = second.status == "solved" && second_info.squeeze_free;
-  Plan& chosen = take_second ? second : first;
-  if (info != nullptr && chosen.status == "solved") *info = take_second ? second_info : first_info;
-  chosen.planning_time_s = both_times;
-  return chosen;
 }
 
 }  // namespace tippick

@@ -169,6 +169,14 @@ expect 0 "" -- plan data/objects/milk_carton.yaml --delta 0.0705 --surface rubbe
 # The standoff plan lists one finger at most tip waypoints, the touching plan both at every one.
 [ "$(grep -c '"finger2"' "$tmp/milk_touching.json")" -gt "$(grep -c '"finger2"' "$tmp/milk_standoff.json")" ] ||
   { echo "FAIL: --tip-clearance 0 should keep finger 2 on the carton while it tips"; failures=$((failures + 1)); }
+# Squeeze-free plans only, unless the paper's model is allowed: the ABS cone has none.
+expect 1 "" -- plan data/objects/abs_cone.yaml --delta 0.0345 --surface carpet
+grep -q 'infeasible: .*--allow-squeeze also tries the paper' "$tmp/out" \
+  || { echo "FAIL: the cone's refusal does not point at --allow-squeeze"; cat "$tmp/out"; failures=$((failures + 1)); }
+expect 0 "" -- plan data/objects/abs_cone.yaml --delta 0.0345 --surface carpet --allow-squeeze
+grep -q "solved, .*NOTE: relies on the fingers squeezing (the paper's model)" "$tmp/out" \
+  || { echo "FAIL: the cone's squeezing plan is not marked"; cat "$tmp/out"; failures=$((failures + 1)); }
+expect 64 "allow-squeeze" -- simulate "$tmp/sim_plan.json" --allow-squeeze
 expect 64 "max-grip-force" -- simulate "$tmp/sim_plan.json" --max-grip-force 5
 expect 0 "" -- simulate --suite "$tmp/one.yaml" --noise none --max-grip-force 5 -o "$tmp/sim_grip"
 grep -q 'not in the simulation.s rates: 1 picking and 0 placing cases' "$tmp/sim_grip/one_simulation.md" \

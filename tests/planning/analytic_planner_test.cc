@@ -185,12 +185,15 @@ TEST_CASE("no antipodal pair at this delta: infeasible, with the reason", "[plan
 TEST_CASE("a square block tips in either direction and picks", "[planner]") {
   const ObjectModel square = MakeObject("square", {{0, 0}, {0.05, 0}, {0.05, 0.05}, {0, 0.05}}, 0.1);
   // Parallel faces 50 mm apart: antipodal for delta in [0.05, 0.05 * sqrt(1 + 0.5^2)].
-  const Plan plan = PlanAnalytic(MakeProblem(square, 0.052));
+  // (At 52 mm the clockwise plan's finger line crosses the CoM and the gripper body,
+  // modelled on the side away from the CoM at each waypoint, swaps sides and hits the
+  // ground; clockwise alone then plans only in the paper's model. docs/planner.md.)
+  const Plan plan = PlanAnalytic(MakeProblem(square, 0.051));
   REQUIRE(plan.status == "solved");
   CHECK(VerifyRoundTrip(plan).valid);
   AnalyticPlannerOptions cw_only;
   cw_only.try_ccw = false;
-  const Plan cw = PlanAnalytic(MakeProblem(square, 0.052), cw_only);
+  const Plan cw = PlanAnalytic(MakeProblem(square, 0.051), cw_only);
   REQUIRE(cw.status == "solved");
   CHECK(cw.steps[1].direction == "cw");
   CHECK(VerifyRoundTrip(cw).valid);
@@ -311,8 +314,14 @@ TEST_CASE("fingers straight across parallel faces give the push no lever: not a 
   const ObjectModel bottle = MakeObject("bottle", {{0, 0}, {0.07, 0}, {0.07, 0.165}, {0.055, 0.19}, {0.055, 0.215},
                                                    {0.015, 0.215}, {0.015, 0.19}, {0, 0.165}},
                                         0.19);
+  // Squeeze-free plans only, by default: none at the cap's width.
+  const Plan refused = PlanAnalytic(MakeProblem(bottle, 0.04, 0.6));
+  CHECK(refused.status == "infeasible");
+  CHECK_FALSE(refused.reason.empty());
+  AnalyticPlannerOptions paper;
+  paper.allow_squeeze = true;
   AnalyticPlanInfo across_info;
-  const Plan across = PlanAnalytic(MakeProblem(bottle, 0.04, 0.6), {}, &across_info);
+  const Plan across = PlanAnalytic(MakeProblem(bottle, 0.04, 0.6), paper, &across_info);
   REQUIRE(across.status == "solved");
   CHECK_FALSE(across_info.squeeze_free);  // the paper's model, and `tippick plan` says so
   CHECK(VerifyRoundTrip(across).valid);
@@ -342,9 +351,10 @@ TEST_CASE("invalid problems are rejected", "[planner]") {
   CHECK_THROWS_AS(PlanAnalytic(MakeProblem(Container(), NAN)), InputError);
 }
 
-TEST_CASE("every bundled object picks and places at some finger distance", "[planner][data]") {
+TEST_CASE("every bundled object but the ABS cone picks and places squeeze-free at some finger distance",
+          "[planner][data]") {
   const SurfaceTable surfaces = BundledSurfaces();
-  const char* names[] = {"abs_cone", "aluminium_8020", "aluminum_foil_carton", "beverage_container",
+  const char* names[] = {"aluminium_8020", "aluminum_foil_carton", "beverage_container",
                          "beverage_container_25ml", "beverage_container_50ml", "bottle_brush",
                          "conic_glass_container", "cylinder", "dvd", "index_cards", "metal_bar",
                          "milk_carton", "oil_can", "pasta_carton", "pencil_case", "potato_chip_carton",
@@ -371,6 +381,26 @@ TEST_CASE("every bundled object picks and places at some finger distance", "[pla
     INFO(name << ": " << tried << " finger distances with antipodal pairs tried");
     CHECK(solved == 1);
   }
+}
+
+TEST_CASE("the ABS cone plans only in the paper's model, and only when that is allowed", "[planner][data]") {
+  // Its sides are 25 degrees off its axis, inside the fingers' 26.6 degree friction
+  // angle: no finger distance plans it squeeze-free (docs/simulation.md). At the suite's
+  // 34.5 mm the default planner says so; allowed, it plans the paper's squeezing lift.
+  const SurfaceTable surfaces = BundledSurfaces();
+  const ObjectModel cone =
+      ReadObjectFile(std::string(TIPPICK_SOURCE_DATA_DIR) + "/objects/abs_cone.yaml", surfaces);
+  PlanningProblem problem = MakeProblem(cone, 0.0345, surfaces.at("carpet"), cone.mu_finger.value_or(0.5));
+  const Plan refused = PlanAnalytic(problem);
+  CHECK(refused.status == "infeasible");
+  CHECK(refused.waypoints.empty());
+  AnalyticPlannerOptions paper;
+  paper.allow_squeeze = true;
+  AnalyticPlanInfo info;
+  const Plan squeezing = PlanAnalytic(problem, paper, &info);
+  REQUIRE(squeezing.status == "solved");
+  CHECK_FALSE(info.squeeze_free);
+  CHECK(VerifyRoundTrip(squeezing).valid);  // the plan format's rules cannot tell
 }
 
 }  // namespace

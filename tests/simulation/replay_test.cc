@@ -233,6 +233,19 @@ TEST_CASE("frictionless fingers fail", "[simulation]") {
   CHECK(r.reason != FailureReason::kNone);
 }
 
+TEST_CASE("a plan that relies on the fingers squeezing fails: the ABS cone in the paper's model",
+          "[simulation]") {
+  // The planner refuses it by default (it needs 39 N between the fingers to lift a 1 N
+  // cone); allowed, it passes the plan format's rules, and the physics drops it.
+  AnalyticPlannerOptions paper;
+  paper.allow_squeeze = true;
+  const SimulationResult r = SimulatePlan(BundledPlan("abs_cone", 0.0345, "carpet", "pick", paper));
+  INFO(FailureReasonName(r.reason) << ": " << r.message << " at t = " << r.failure_time);
+  CHECK_FALSE(r.success);
+  CHECK(r.reason != FailureReason::kNone);
+  CHECK(r.failure_time > 0);
+}
+
 TEST_CASE("a CoM moved outside the edge the object is placed on fails", "[simulation]") {
   // The container's base is 70 mm wide. Placed with the CoM 40 mm off its middle, it
   // cannot rest on its base after release and falls over; 30 mm off, it still rests.

@@ -101,9 +101,9 @@ def pair_count(env, obj, delta):
         return None
 
 
-def plan(env, obj, delta, out, place=False):
+def plan(env, obj, delta, out, place=False, extra=()):
     """Returns (exit code, summary dict or None)."""
-    args = ["plan", obj, "--delta", delta, "-o", out, "--json"] + (["--place"] if place else [])
+    args = ["plan", obj, "--delta", delta, "-o", out, "--json"] + (["--place"] if place else []) + list(extra)
     code, stdout, err = env.tp(*args)
     if code not in (0, 1):
         fail("tippick %s: exit %s: %s" % (" ".join(args), code, err.strip()))
@@ -141,18 +141,20 @@ def judge(env, path, label, summary):
     return line if code == 0 else "FAIL " + line, doc
 
 
-def search(env, obj):
-    """Smallest delta at which a pick solves; then the place there."""
+def search(env, obj, extra=()):
+    """Smallest delta at which a pick solves; then the place there. `extra`: more
+    `tippick plan` options (["--allow-squeeze"])."""
     name = os.path.splitext(os.path.basename(obj))[0]
     pick = os.path.join(env.tmp, name + ".pick.json")
-    row = {"object": name, "obj": obj, "delta": None, "inspected": 0, "planned": 0}
+    row = {"object": name, "obj": obj, "delta": None, "inspected": 0, "planned": 0,
+           "extra": list(extra)}
     for delta in DELTAS:
         row["inspected"] += 1
         n = pair_count(env, obj, delta)
         if not n:
             continue
         row["planned"] += 1
-        code, summary = plan(env, obj, delta, pick)
+        code, summary = plan(env, obj, delta, pick, extra=extra)
         if code == 1:
             if summary is not None and summary.get("status") == "solved":
                 fail("%s --delta %s: exit 1 but status solved" % (name, delta))
@@ -164,7 +166,7 @@ def search(env, obj):
         row["pick_summary"] = summary
         row["pick_result"], row["pick_doc"] = judge(env, pick, "%s-%s-pick" % (name, delta), summary)
         place = os.path.join(env.tmp, name + ".place.json")
-        pcode, psummary = plan(env, obj, delta, place, place=True)
+        pcode, psummary = plan(env, obj, delta, place, place=True, extra=extra)
         row["place_code"] = pcode
         if pcode == 0:
             row["place_summary"] = psummary
@@ -307,12 +309,12 @@ def strip_time(text):
     return re.sub(r'"planning_time_s"\s*:\s*[-+0-9.eE]+', '"planning_time_s": X', text)
 
 
-def determinism(env, obj, delta, place=False):
+def determinism(env, obj, delta, place=False, extra=()):
     name = os.path.splitext(os.path.basename(obj))[0]
     texts = []
     for i in range(2):
         path = os.path.join(env.tmp, "%s.det%d.json" % (name, i))
-        args = ["plan", obj, "--delta", delta, "-o", path] + (["--place"] if place else [])
+        args = ["plan", obj, "--delta", delta, "-o", path] + (["--place"] if place else []) + list(extra)
         code, _, err = env.tp(*args)
         if code != 0:
             fail("determinism: tippick %s: exit %s %s" % (" ".join(args), code, err.strip()))
@@ -393,10 +395,18 @@ def main(argv):
         rows_b, rows_h = rows[:len(bundled)], rows[len(bundled):]
         t_search = time.time() - start
 
+        # The planner plans squeeze-free only unless told otherwise. A bundled object
+        # without such a plan must plan in the paper's model (--allow-squeeze), and
+        # that plan must pass both checkers too: the plan format cannot tell them apart.
+        squeeze_only = [r["object"] for r in rows_b if r["delta"] is None]
+        if squeeze_only:
+            again = {r["object"]: search(env, r["obj"], ["--allow-squeeze"]) for r in rows_b
+                     if r["delta"] is None}
+            rows_b = [again.get(r["object"], r) for r in rows_b]
         for r in rows_b:
             if r["delta"] is None:
-                fail("bundled object %s: no pick solves at any delta in 0.010..0.150 "
-                     "(%d distances had antipodal pairs)" % (r["object"], r["planned"]))
+                fail("bundled object %s: no pick solves at any delta in 0.010..0.150, not even "
+                     "with --allow-squeeze (%d distances had antipodal pairs)" % (r["object"], r["planned"]))
         unsolved_h = [r["object"] for r in rows_h if r["delta"] is None]
 
         # (c) corruptions: beverage_container, and the solved pick with the most steps
@@ -417,7 +427,7 @@ def main(argv):
         for r in chosen:
             for place in (False, True):
                 det.append(("%s %s%s" % (r["object"], r["delta"], " place" if place else ""),
-                            determinism(env, r["obj"], r["delta"], place)))
+                            determinism(env, r["obj"], r["delta"], place, r["extra"])))
         # (e) infeasible
         infeasible(env)
 
@@ -443,6 +453,8 @@ def main(argv):
                     r["inspected"], r["planned"]))
         print("(steps and wpts are pick/place; scanned = distances inspected, planned = "
               "distances with antipodal pairs that were planned)")
+        print("bundled objects that plan only with --allow-squeeze (the paper's model): %d of %d%s" % (
+            len(squeeze_only), len(rows_b), (" (" + ", ".join(squeeze_only) + ")") if squeeze_only else ""))
         print("held-out objects with no solvable delta: %d of %d%s" % (
             len(unsolved_h), len(rows_h), (" (" + ", ".join(unsolved_h) + ")") if unsolved_h else ""))
         print()

@@ -66,6 +66,11 @@ struct AnalyticPlannerOptions {
   /// fingers on an object at a fixed distance overconstrain it, and a rigid pair on a
   /// chord of parallel faces wedges it (docs/simulation.md).
   double tip_clearance = 0.0002;
+  /// Fall back to the paper's own model (Lemma 1: tip and lift with both fingers'
+  /// friction) where no squeeze-free plan exists. Such a plan may hold only while the
+  /// fingers squeeze the object, which a gripper that cannot close cannot promise: the
+  /// ABS cone's fails in every replay (docs/simulation.md). Off by default.
+  bool allow_squeeze = false;
 };
 
 }  // namespace tippick
