@@ -51,6 +51,7 @@ add_library(tippick SHARED
   src/mechanics/closure.cc
   src/mechanics/antipodal.cc
   src/planning/plan.cc
+  src/planning/robustness.cc
   src/planning/analytic_planner.cc
   src/planning/verify.cc
   src/planning/collision.cc
@@ -165,6 +166,7 @@ if(TIPPICK_BUILD_TESTS)
     tests/io/object_file_test.cc
     tests/planning/analytic_planner_test.cc
     tests/planning/verify_test.cc
+    tests/planning/robustness_test.cc
     tests/planning/collision_test.cc
     tests/planning/hybrid_model_test.cc
     tests/planning/ompl_planner_test.cc

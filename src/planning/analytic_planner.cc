@@ -37,6 +37,7 @@
 #include "tippick/mechanics/equilibrium.h"
 #include "planning/quasistatic.h"
 #include "planning/number_text.h"
+#include "tippick/planning/robustness.h"
 #include "tippick/planning/verify.h"
 
 namespace tippick {
@@ -915,7 +916,11 @@ struct Attempt {
   double antipodal_margin = 0.0;
   int regrasps = 0;
   Criteria criteria;
+  double friction_share = 0.0;  ///< GroundFrictionShare of the plan
 };
+
+// Needs no more of the ground's friction than quasistatic::kGroundFrictionShare.
+bool FrictionRobust(const Attempt& a) { return a.friction_share <= kGroundFrictionShare; }
 
 // The antipodal pair as found, and for two facing parallel edges the same pair slid
 // along them (it stays antipodal): where the fingers sit along the faces decides the
@@ -940,26 +945,34 @@ std::vector<std::pair<Finger, Finger>> GraspVariants(const Polygon& poly, const 
 }
 
 // Between the two directions: squeeze-free first, then the lift deeper in the friction
-// cone, then the antipodal pair's margin, then fewer regrasps.
+// cone, then a plan that leaves the ground's friction a margin (FrictionRobust), or
+// failing that the one that needs less of it, then the antipodal pair's margin, then
+// fewer regrasps.
 bool Preferred(const Attempt& a, const Attempt& b) {
   if (a.criteria.squeeze_free != b.criteria.squeeze_free) return a.criteria.squeeze_free;
   if (std::abs(a.criteria.lift_tilt - b.criteria.lift_tilt) > 1e-12) {
     return a.criteria.lift_tilt < b.criteria.lift_tilt;
+  }
+  if (FrictionRobust(a) != FrictionRobust(b)) return FrictionRobust(a);
+  if (!FrictionRobust(a) && std::abs(a.friction_share - b.friction_share) > 1e-6) {
+    return a.friction_share < b.friction_share;
   }
   if (std::abs(a.antipodal_margin - b.antipodal_margin) > 1e-12) return a.antipodal_margin > b.antipodal_margin;
   return a.regrasps < b.regrasps;
 }
 
 // Could a run with these criteria from a pair of this margin give an attempt that is
-// Preferred over `best`? Preferred looks at the criteria, then the margin, and only
-// then at the regrasps, fewer being better; so the answer is Preferred for the same
-// criteria and margin with no regrasps at all. When it is no, every attempt of the
-// run loses to `best` whatever the run does.
+// Preferred over `best`? Preferred looks at the criteria, then the friction share,
+// then the margin, and only then at the regrasps, fewer being better; so the answer is
+// Preferred for the same criteria and margin with no need of friction and no regrasps
+// at all. When it is no, every attempt of the run loses to `best` whatever the run
+// does.
 bool CouldBePreferred(const Criteria& criteria, double margin, const Attempt& best) {
   Attempt fewest_regrasps;
   fewest_regrasps.criteria = criteria;
   fewest_regrasps.antipodal_margin = margin;
   fewest_regrasps.regrasps = 0;
+  fewest_regrasps.friction_share = 0.0;
   return Preferred(fewest_regrasps, best);
 }
 
@@ -1006,8 +1019,12 @@ std::optional<Attempt> RunDirection(const Setup& setup, Model model, const std::
   // The extra passes and the slid variants are tried for the best few pairs only, so a
   // polygon with many pairs (a finely faceted outline) costs what one pass costs.
   constexpr std::size_t kPairsForExtras = 4;
+  // Within a pass the first attempt that leaves the ground's friction its margin wins;
+  // failing that, the one of the pass that needs the least of it.
+  std::optional<Attempt> hungry;
   for (const Criteria criteria : {Criteria{0.5 * alpha, true}, Criteria{alpha, true}, Criteria{alpha, false}}) {
     if (criteria.squeeze_free != (model == Model::kSqueezeFree)) continue;
+    if (hungry) return hungry;
     const bool full_pass = criteria.squeeze_free && criteria.lift_tilt == alpha;
     for (std::size_t rank = 0; rank < pairs.size(); ++rank) {
       if (!full_pass && rank >= kPairsForExtras) break;
@@ -1029,7 +1046,15 @@ std::optional<Attempt> RunDirection(const Setup& setup, Model model, const std::
           if (!failure) {
             Attempt attempt{run.steps, run.waypoints, pair.margin, run.regrasps, criteria};
             failure = accept(attempt);
-            if (!failure) return attempt;
+            if (!failure) {
+              // `accept` has put the attempt back in the real (unmirrored) world.
+              attempt.friction_share =
+                  GroundFrictionShare(attempt.waypoints, setup.mirrored ? MirrorX(setup.com_B) : setup.com_B,
+                                      setup.mass, setup.gravity);
+              if (FrictionRobust(attempt)) return attempt;
+              if (!hungry || attempt.friction_share < hungry->friction_share) hungry = std::move(attempt);
+              continue;
+            }
           }
           // The first failure, and the first collision: an obstacle in the way is
           // what a user most needs to hear about.
@@ -1046,6 +1071,7 @@ std::optional<Attempt> RunDirection(const Setup& setup, Model model, const std::
       }
     }
   }
+  if (hungry) return hungry;
   *reason = first_reason;
   return std::nullopt;
 }

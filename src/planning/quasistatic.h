@@ -16,6 +16,14 @@ inline constexpr double kMarginTol = 1e-9;    // m: equilibrium margin that stil
 inline constexpr double kAngularSpeed = 0.5;  // rad/s, nominal, for waypoint times
 inline constexpr double kLinearSpeed = 0.02;  // m/s, nominal, for waypoint times
 
+/// The share of the ground's friction a plan should need at most
+/// (GroundFrictionShare). Real friction is known to +-20 % (the paper's noise model),
+/// so a plan that needs more than 0.8 of it fails on some surfaces; the rest of the
+/// margin is for the CoM and the contacts being off. Measured on the Table I plans
+/// (docs/planner.md): those needing up to 0.55 never slid at the pivot in 30 noisy
+/// trials, those needing 0.76-0.97 slid in 6-10 of 30.
+inline constexpr double kGroundFrictionShare = 0.7;
+
 /// The angle in (-pi, pi].
 inline double Wrap(double a) {
   while (a > kPi) a -= 2 * kPi;

@@ -124,12 +124,15 @@ expect 0 "" -- plan "$BC" --delta 0.059 -o "$tmp/sim_plan.json"
 expect 0 "" -- simulate "$tmp/sim_plan.json" --noise none --json
 python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["trials"] == 1 and d["successes"] == 1 and d["failures"] == [], d' "$tmp/out" \
   || { echo "FAIL: simulate --json output"; failures=$((failures + 1)); }
-# --threads: the same JSON on one thread and on two (the DVD, seeded paper noise: two of
-# these four trials fail, so the failures' order, times and messages are compared too).
-expect 0 "" -- plan data/objects/dvd.yaml --delta 0.0145 --surface rubber -o "$tmp/sim_dvd.json"
-expect 1 "" -- simulate "$tmp/sim_dvd.json" --trials 4 --seed 4 --threads 1 --json
+# --threads: the same JSON on one thread and on two (the aluminium foil carton, seeded
+# paper noise: two of these four trials fail, so the failures' order, times and messages
+# are compared too).
+expect 0 "" -- plan data/objects/aluminum_foil_carton.yaml --delta 0.0455 --surface carpet -o "$tmp/sim_foil.json"
+expect 1 "" -- simulate "$tmp/sim_foil.json" --trials 4 --seed 7 --threads 1 --json
 cp "$tmp/out" "$tmp/threads1.json"
-expect 1 "" -- simulate "$tmp/sim_dvd.json" --trials 4 --seed 4 --threads 2 --json
+grep -q '"successes":2,' "$tmp/threads1.json" \
+  || { echo "FAIL: the foil carton's seeded trials: expected 2 of 4"; cat "$tmp/threads1.json"; failures=$((failures + 1)); }
+expect 1 "" -- simulate "$tmp/sim_foil.json" --trials 4 --seed 7 --threads 2 --json
 cmp -s "$tmp/threads1.json" "$tmp/out" \
   || { echo "FAIL: simulate --threads 1 and --threads 2 differ"; diff "$tmp/threads1.json" "$tmp/out"; failures=$((failures + 1)); }
 expect 64 "threads" -- simulate "$tmp/sim_plan.json" --threads -1

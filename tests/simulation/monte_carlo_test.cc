@@ -102,15 +102,16 @@ TEST_CASE("thread counts: 0 is one per core, clamped to the trials; negative is 
 }
 
 TEST_CASE("trials on several threads report exactly what one thread does", "[simulation][threads]") {
-  // The DVD pick at paper noise, seed 4: trials 2 and 3 fail at two times (the pivot
-  // slides), 0 and 1 succeed, so every field of a failure is compared.
-  const Plan plan = test::BundledPlan("dvd", 0.0145, "rubber");
+  // The aluminium foil carton's pick at paper noise, seed 7: trials 0 and 3 fail (the
+  // pivot slides), 1 and 2 succeed, so every field of a failure is compared.
+  const Plan plan = test::BundledPlan("aluminum_foil_carton", 0.0455, "carpet");
+  constexpr std::uint64_t kSeed = 7;
   constexpr int kTrials = 4;
   const auto run = [&](int threads) {
     std::vector<int> calls;
     const std::thread::id caller = std::this_thread::get_id();
     const TrialsReport report = RunTrials(
-        plan, kTrials, PaperNoise(), 4, {},
+        plan, kTrials, PaperNoise(), kSeed, {},
         [&](int done, int total) {
           CHECK(std::this_thread::get_id() == caller);  // the callback needs no locking
           CHECK(total == kTrials);
@@ -142,7 +143,7 @@ TEST_CASE("trials on several threads report exactly what one thread does", "[sim
   // Batches share one pool; each report is what RunTrials gives for that batch alone.
   std::vector<std::size_t> order;
   const std::vector<TrialsReport> batches = RunTrialBatches(
-      {TrialBatch{plan, 1, NoiseModel{}, 9, {}}, TrialBatch{plan, kTrials, PaperNoise(), 4, {}}}, 2,
+      {TrialBatch{plan, 1, NoiseModel{}, 9, {}}, TrialBatch{plan, kTrials, PaperNoise(), kSeed, {}}}, 2,
       [&](int done, int total, std::size_t batch) {
         CHECK(done == static_cast<int>(order.size()) + 1);
         CHECK(total == kTrials + 1);
