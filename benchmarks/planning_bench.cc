@@ -67,10 +67,11 @@ PlanningProblem RegularPolygonProblem(int n) {
 
 // The plan of a problem, computed once per process: the benchmark function runs
 // several times (iteration estimate, repetitions) and the check belongs outside them.
-const Plan& CheckedPlan(const std::string& key, const PlanningProblem& problem) {
+const Plan& CheckedPlan(const std::string& key, const PlanningProblem& problem,
+                        const AnalyticPlannerOptions& options = {}) {
   static std::map<std::string, Plan> plans;
   auto it = plans.find(key);
-  if (it == plans.end()) it = plans.emplace(key, PlanAnalytic(problem)).first;
+  if (it == plans.end()) it = plans.emplace(key, PlanAnalytic(problem, options)).first;
   return it->second;
 }
 
@@ -90,13 +91,18 @@ std::string PlanLabel(const PlanningProblem& problem, const Plan& plan) {
   return out.str();
 }
 
+// With the paper's model allowed: with the fingers exactly across parallel faces, the
+// 8- and 64-gons plan only in it (docs/planner.md), so their times include every
+// squeeze-free pass failing first.
 void BM_AnalyticPlan(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const PlanningProblem problem = RegularPolygonProblem(n);
-  const Plan& checked = CheckedPlan("regular/" + std::to_string(n), problem);
+  AnalyticPlannerOptions options;
+  options.allow_squeeze = true;
+  const Plan& checked = CheckedPlan("regular/" + std::to_string(n), problem, options);
   if (!RequireSolved(state, checked)) return;
   for (auto _ : state) {
-    const Plan plan = PlanAnalytic(problem);
+    const Plan plan = PlanAnalytic(problem, options);
     benchmark::DoNotOptimize(plan.waypoints.data());
   }
   state.SetLabel(PlanLabel(problem, checked));

@@ -19,10 +19,10 @@ inline constexpr double kLinearSpeed = 0.02;  // m/s, nominal, for waypoint time
 /// The share of the ground's friction a plan should need at most
 /// (GroundFrictionShare). Real friction is known to +-20 % (the paper's noise model),
 /// so a plan that needs more than 0.8 of it fails on some surfaces; the rest of the
-/// margin is for the CoM and the contacts being off. Measured on the Table I plans
-/// (docs/planner.md): those needing up to 0.55 never slid at the pivot in 30 noisy
-/// trials, those needing 0.76-0.97 slid in 6-10 of 30.
-inline constexpr double kGroundFrictionShare = 0.7;
+/// margin is for the CoM and the contacts being off, which move the need too. Measured
+/// on the Table I plans (docs/planner.md): those needing up to 0.55 never slid at the
+/// pivot in 30 noisy trials, the one at 0.60 slid in 3, those at 0.76-0.97 in 6-10.
+inline constexpr double kGroundFrictionShare = 0.5;
 
 /// The angle in (-pi, pi].
 inline double Wrap(double a) {

@@ -96,12 +96,12 @@ TEST_CASE("the analytic planner leaves the ground's friction a margin where a gr
   const ObjectModel dvd = ReadObjectFile(std::string(TIPPICK_SOURCE_DATA_DIR) + "/objects/dvd.yaml", surfaces);
   const Plan plan = PlanAnalytic(test::MakeProblem(dvd, 0.0145, surfaces.at("rubber"), dvd.mu_finger.value_or(0.5)));
   REQUIRE(plan.status == "solved");
-  CHECK(GroundFrictionShare(plan) <= 0.7);
+  CHECK(GroundFrictionShare(plan) <= 0.5);
   // Every Table I-like plan that can keeps the margin: the container on rubber.
   const Plan container = PlanAnalytic(test::MakeProblem(
       test::MakeObject("container", {{-0.035, 0}, {0.035, 0}, {0.029, 0.125}, {-0.029, 0.125}}, 0.19), 0.06));
   REQUIRE(container.status == "solved");
-  CHECK(GroundFrictionShare(container) <= 0.7);
+  CHECK(GroundFrictionShare(container) <= 0.5);
 }
 
 }  // namespace
