@@ -80,9 +80,9 @@ cases:
   - {name: water_bottle_carpet_pick, object: ../objects/water_bottle.yaml, delta: 0.0405, surface: carpet}
   # row 29: #15 Conic glass container, picking, Sawyer, carpet: 4/5; delta 66 mm; smaller deltas that solve (from 60.5 mm) need squeezing
   - {name: conic_glass_container_carpet_pick, object: ../objects/conic_glass_container.yaml, delta: 0.066, surface: carpet}
-  # row 30: #16 ABS cone, picking, DD arm, carpet: 3/5; delta 34.5 mm; smaller deltas that solve (from 20 mm) need squeezing; since the gripper body is checked against the ground no delta in 10..150 mm plans it without squeezing: the analytic planner plans it in the paper's model (NOTE), the OMPL planners (never squeezing) do not
+  # row 30: #16 ABS cone, picking, DD arm, carpet: 3/5; delta 34.5 mm; smaller deltas that solve (from 20 mm) need squeezing; since the gripper body is checked against the ground no delta in 10..150 mm plans it without squeezing: no planner plans it by default (the analytic planner's --allow-squeeze plans it in the paper's model, which fails in every replay: docs/simulation.md)
   - {name: abs_cone_carpet_pick, object: ../objects/abs_cone.yaml, delta: 0.0345, surface: carpet}
-  # row 31: #16 ABS cone, picking, Sawyer, carpet: 4/5; delta 34.5 mm; smaller deltas that solve (from 20 mm) need squeezing; since the gripper body is checked against the ground no delta in 10..150 mm plans it without squeezing: the analytic planner plans it in the paper's model (NOTE), the OMPL planners (never squeezing) do not
+  # row 31: #16 ABS cone, picking, Sawyer, carpet: 4/5; delta 34.5 mm; smaller deltas that solve (from 20 mm) need squeezing; since the gripper body is checked against the ground no delta in 10..150 mm plans it without squeezing: no planner plans it by default (the analytic planner's --allow-squeeze plans it in the paper's model, which fails in every replay: docs/simulation.md)
   - {name: abs_cone_carpet_pick_sawyer, object: ../objects/abs_cone.yaml, delta: 0.0345, surface: carpet}
   # row 32: #17 Pasta carton, picking, Sawyer, carpet: 4/5; delta 75.5 mm; smaller deltas that solve (from 75 mm) need squeezing
   - {name: pasta_carton_carpet_pick, object: ../objects/pasta_carton.yaml, delta: 0.0755, surface: carpet}

@@ -917,6 +917,7 @@ struct Attempt {
   int regrasps = 0;
   Criteria criteria;
   double friction_share = 0.0;  ///< GroundFrictionShare of the plan
+  double grip_force = 0.0;      ///< GripForceNeeded of the plan, N (priced only where it decides)
 };
 
 // Needs no more of the ground's friction than quasistatic::kGroundFrictionShare.
@@ -1019,11 +1020,15 @@ std::optional<Attempt> RunDirection(const Setup& setup, Model model, const std::
   // The extra passes and the slid variants are tried for the best few pairs only, so a
   // polygon with many pairs (a finely faceted outline) costs what one pass costs.
   constexpr std::size_t kPairsForExtras = 4;
-  // Within a pass the first attempt that leaves the ground's friction its margin wins;
-  // failing that, the one of the pass that needs the least of it.
-  std::optional<Attempt> hungry;
+  // Within a pass the first attempt wins if it leaves the ground's friction its margin.
+  // If it does not, every attempt of the pass is made, and the one within the margin
+  // that needs the least grip force between the fingers wins (the grasps higher up a
+  // face need less friction to tip and more force to lift: docs/planner.md), or with
+  // none within it, the one that needs the least friction.
+  std::optional<Attempt> hungry, robust;
   for (const Criteria criteria : {Criteria{0.5 * alpha, true}, Criteria{alpha, true}, Criteria{alpha, false}}) {
     if (criteria.squeeze_free != (model == Model::kSqueezeFree)) continue;
+    if (robust) return robust;
     if (hungry) return hungry;
     const bool full_pass = criteria.squeeze_free && criteria.lift_tilt == alpha;
     for (std::size_t rank = 0; rank < pairs.size(); ++rank) {
@@ -1051,8 +1056,14 @@ std::optional<Attempt> RunDirection(const Setup& setup, Model model, const std::
               attempt.friction_share =
                   GroundFrictionShare(attempt.waypoints, setup.mirrored ? MirrorX(setup.com_B) : setup.com_B,
                                       setup.mass, setup.gravity);
-              if (FrictionRobust(attempt)) return attempt;
-              if (!hungry || attempt.friction_share < hungry->friction_share) hungry = std::move(attempt);
+              if (!FrictionRobust(attempt)) {
+                if (!hungry || attempt.friction_share < hungry->friction_share) hungry = std::move(attempt);
+                continue;
+              }
+              if (!hungry && !robust) return attempt;  // the first attempt of the pass
+              attempt.grip_force = GripForceNeeded(attempt.waypoints, setup.mirrored ? MirrorX(setup.com_B) : setup.com_B,
+                                                   setup.mass, setup.gravity);
+              if (!robust || attempt.grip_force < robust->grip_force - 1e-9) robust = std::move(attempt);
               continue;
             }
           }
@@ -1071,6 +1082,7 @@ std::optional<Attempt> RunDirection(const Setup& setup, Model model, const std::
       }
     }
   }
+  if (robust) return robust;
   if (hungry) return hungry;
   *reason = first_reason;
   return std::nullopt;

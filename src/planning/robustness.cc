@@ -5,6 +5,7 @@
 
 #include "planning/quasistatic.h"
 #include "tippick/mechanics/equilibrium.h"
+#include "tippick/mechanics/grip_force.h"
 
 namespace tippick {
 namespace {
@@ -51,6 +52,24 @@ double GroundFrictionShare(const std::vector<Waypoint>& waypoints, const Vec2& c
 
 double GroundFrictionShare(const Plan& plan) {
   return GroundFrictionShare(plan.waypoints, plan.com, plan.mass, plan.gravity);
+}
+
+double GripForceNeeded(const std::vector<Waypoint>& waypoints, const Vec2& com_B, double mass, double gravity) {
+  double worst = 0.0;
+  for (const Waypoint& w : waypoints) {
+    std::vector<Contact> fingers;
+    bool ground = false;
+    for (const PlanContact& c : w.contacts) {
+      if (c.with == "ground") {
+        ground = true;
+      } else {
+        fingers.push_back(Contact{c.point, c.normal, c.mu});
+      }
+    }
+    if (ground || fingers.size() != 2) continue;
+    worst = std::max(worst, MinimumNormalForce(fingers, {true, true}, mass, ToWorld(w.object_pose, com_B), gravity));
+  }
+  return worst;
 }
 
 }  // namespace tippick

@@ -91,17 +91,24 @@ TEST_CASE("the ground friction share of a tipped box matches its statics", "[rob
 TEST_CASE("the analytic planner leaves the ground's friction a margin where a grasp allows",
           "[robustness][planner]") {
   // The DVD on rubber at 14.5 mm: the first grasp that verifies needs 0.76 of the
-  // rubber's friction; another needs 0.23 (docs/planner.md).
+  // rubber's friction; two others higher up its faces 0.34 and 0.23 (docs/planner.md).
   const SurfaceTable surfaces = BundledSurfaces();
   const ObjectModel dvd = ReadObjectFile(std::string(TIPPICK_SOURCE_DATA_DIR) + "/objects/dvd.yaml", surfaces);
   const Plan plan = PlanAnalytic(test::MakeProblem(dvd, 0.0145, surfaces.at("rubber"), dvd.mu_finger.value_or(0.5)));
   REQUIRE(plan.status == "solved");
   CHECK(GroundFrictionShare(plan) <= 0.5);
+  // Of the grasps within the margin, the one that needs the least force to lift: 4.6 N
+  // (the grasp higher up the faces needs 0.23 of the friction and 8.1 N).
+  const double grip = GripForceNeeded(plan.waypoints, plan.com, plan.mass, plan.gravity);
+  CHECK(grip == Approx(test::LiftGripForce(plan)).epsilon(1e-6));  // the exact LP agrees
+  CHECK(grip < 6.0);
   // Every Table I-like plan that can keeps the margin: the container on rubber.
   const Plan container = PlanAnalytic(test::MakeProblem(
       test::MakeObject("container", {{-0.035, 0}, {0.035, 0}, {0.029, 0.125}, {-0.029, 0.125}}, 0.19), 0.06));
   REQUIRE(container.status == "solved");
   CHECK(GroundFrictionShare(container) <= 0.5);
+  CHECK(GripForceNeeded(container.waypoints, container.com, container.mass, container.gravity) ==
+        Approx(test::LiftGripForce(container)).epsilon(1e-6));
 }
 
 }  // namespace

@@ -24,4 +24,12 @@ double GroundFrictionShare(const std::vector<Waypoint>& waypoints, const Vec2& c
 /// The same for a whole plan (its own CoM, mass and gravity).
 double GroundFrictionShare(const Plan& plan);
 
+/// The largest total normal force (N) the fingers need between them at the waypoints
+/// where they alone hold the object (no ground contact, two finger contacts): the
+/// gentlest distribution with both fingers' friction (MinimumNormalForce, as for
+/// `GripperSpec::max_grip_force`). 0 for a plan without such waypoints. A cantilever,
+/// the fingers close together with the CoM far beyond them, needs many times the
+/// weight.
+double GripForceNeeded(const std::vector<Waypoint>& waypoints, const Vec2& com_B, double mass, double gravity);
+
 }  // namespace tippick
