@@ -203,12 +203,13 @@ std::string SimulationSvg(const std::vector<SimulationRow>& rows, const std::str
           << "\" height=\"8\" fill=\"#1f77b4\"/>\n";
       svg << "<text x=\"" << label_w + bar_w + 8 << "\" y=\"" << y + 14 << "\">" << r.successes << "/" << r.trials
           << "</text>\n";
-      if (r.paper) {
-        svg << "<text x=\"" << label_w + bar_w + 50 << "\" y=\"" << y + 14 << "\" fill=\"#777\">(" << r.paper->successes
-            << "/" << r.paper->trials << ")</text>\n";
-      }
     } else {
       svg << "<text x=\"" << label_w + 4 << "\" y=\"" << y + 19 << "\" fill=\"#b00\">no plan</text>\n";
+      svg << "<text x=\"" << label_w + bar_w + 8 << "\" y=\"" << y + 14 << "\" fill=\"#b00\">-</text>\n";
+    }
+    if (r.paper) {
+      svg << "<text x=\"" << label_w + bar_w + 50 << "\" y=\"" << y + 14 << "\" fill=\"#777\">(" << r.paper->successes
+          << "/" << r.paper->trials << ")</text>\n";
     }
   }
   svg << "</svg>\n";
