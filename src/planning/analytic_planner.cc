@@ -1026,10 +1026,9 @@ std::optional<Attempt> RunDirection(const Setup& setup, Model model, const std::
   // face need less friction to tip and more force to lift: docs/planner.md), or with
   // none within it, the one that needs the least friction.
   std::optional<Attempt> hungry, robust;
+  const Vec2 com_real = setup.mirrored ? MirrorX(setup.com_B) : setup.com_B;  // where `accept` puts attempts
   for (const Criteria criteria : {Criteria{0.5 * alpha, true}, Criteria{alpha, true}, Criteria{alpha, false}}) {
     if (criteria.squeeze_free != (model == Model::kSqueezeFree)) continue;
-    if (robust) return robust;
-    if (hungry) return hungry;
     const bool full_pass = criteria.squeeze_free && criteria.lift_tilt == alpha;
     for (std::size_t rank = 0; rank < pairs.size(); ++rank) {
       if (!full_pass && rank >= kPairsForExtras) break;
@@ -1053,16 +1052,13 @@ std::optional<Attempt> RunDirection(const Setup& setup, Model model, const std::
             failure = accept(attempt);
             if (!failure) {
               // `accept` has put the attempt back in the real (unmirrored) world.
-              attempt.friction_share =
-                  GroundFrictionShare(attempt.waypoints, setup.mirrored ? MirrorX(setup.com_B) : setup.com_B,
-                                      setup.mass, setup.gravity);
+              attempt.friction_share = GroundFrictionShare(attempt.waypoints, com_real, setup.mass, setup.gravity);
               if (!FrictionRobust(attempt)) {
                 if (!hungry || attempt.friction_share < hungry->friction_share) hungry = std::move(attempt);
                 continue;
               }
               if (!hungry && !robust) return attempt;  // the first attempt of the pass
-              attempt.grip_force = GripForceNeeded(attempt.waypoints, setup.mirrored ? MirrorX(setup.com_B) : setup.com_B,
-                                                   setup.mass, setup.gravity);
+              attempt.grip_force = GripForceNeeded(attempt.waypoints, com_real, setup.mass, setup.gravity);
               if (!robust || attempt.grip_force < robust->grip_force - 1e-9) robust = std::move(attempt);
               continue;
             }
@@ -1081,9 +1077,10 @@ std::optional<Attempt> RunDirection(const Setup& setup, Model model, const std::
         }
       }
     }
+    // The pass is over; a later pass runs only when this one found nothing.
+    if (robust) return robust;
+    if (hungry) return hungry;
   }
-  if (robust) return robust;
-  if (hungry) return hungry;
   *reason = first_reason;
   return std::nullopt;
 }

@@ -10,6 +10,13 @@
 namespace tippick {
 namespace {
 
+// The waypoint's contacts with the ground and with the fingers.
+void SplitContacts(const Waypoint& w, std::vector<Contact>* ground, std::vector<Contact>* fingers) {
+  for (const PlanContact& c : w.contacts) {
+    (c.with == "ground" ? ground : fingers)->push_back(Contact{c.point, c.normal, c.mu});
+  }
+}
+
 // Do the ground contacts, their friction scaled by k, and one of the fingers hold?
 bool HoldsOnOneFinger(const std::vector<Contact>& ground, const std::vector<Contact>& fingers, double k,
                       double mass, const Vec2& com_W, double gravity) {
@@ -32,9 +39,7 @@ double GroundFrictionShare(const std::vector<Waypoint>& waypoints, const Vec2& c
   double share = 0.0;
   for (const Waypoint& w : waypoints) {
     std::vector<Contact> ground, fingers;
-    for (const PlanContact& c : w.contacts) {
-      (c.with == "ground" ? ground : fingers).push_back(Contact{c.point, c.normal, c.mu});
-    }
+    SplitContacts(w, &ground, &fingers);
     if (ground.empty() || fingers.empty()) continue;
     const Vec2 com_W = ToWorld(w.object_pose, com_B);
     const auto holds = [&](double k) { return HoldsOnOneFinger(ground, fingers, k, mass, com_W, gravity); };
@@ -57,16 +62,9 @@ double GroundFrictionShare(const Plan& plan) {
 double GripForceNeeded(const std::vector<Waypoint>& waypoints, const Vec2& com_B, double mass, double gravity) {
   double worst = 0.0;
   for (const Waypoint& w : waypoints) {
-    std::vector<Contact> fingers;
-    bool ground = false;
-    for (const PlanContact& c : w.contacts) {
-      if (c.with == "ground") {
-        ground = true;
-      } else {
-        fingers.push_back(Contact{c.point, c.normal, c.mu});
-      }
-    }
-    if (ground || fingers.size() != 2) continue;
+    std::vector<Contact> ground, fingers;
+    SplitContacts(w, &ground, &fingers);
+    if (!ground.empty() || fingers.size() != 2) continue;
     worst = std::max(worst, MinimumNormalForce(fingers, {true, true}, mass, ToWorld(w.object_pose, com_B), gravity));
   }
   return worst;
