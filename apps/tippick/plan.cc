@@ -15,6 +15,7 @@
 #include "tippick/io/plan_file.h"
 #include "tippick/io/scene_file.h"
 #include "tippick/io/svg_render.h"
+#include "tippick/mechanics/antipodal.h"
 #include "tippick/planning/analytic_planner.h"
 #include "tippick/planning/ompl_planner.h"
 #include "tippick/trajectory/trajectory.h"
@@ -111,7 +112,10 @@ int RunPlan(const PlanOptions& o) {
     options.lift_height = o.lift_height;
     options.allow_squeeze = o.allow_squeeze;
     plan = PlanAnalytic(problem, options, &info);
-    if (plan.status == "infeasible" && !o.allow_squeeze) {
+    // The paper's model needs antipodal pairs too: no hint where there are none.
+    const bool has_pairs =
+        !FindAntipodalPairs(problem.object.polygon, problem.gripper.delta, problem.mu_finger).empty();
+    if (plan.status == "infeasible" && !o.allow_squeeze && has_pairs) {
       plan.reason += " (squeeze-free plans only; --allow-squeeze also tries the paper's model)";
     }
     plan.seed = o.seed.value_or(0);

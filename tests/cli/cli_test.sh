@@ -176,6 +176,9 @@ expect 0 "" -- plan data/objects/milk_carton.yaml --delta 0.0705 --surface rubbe
 expect 1 "" -- plan data/objects/abs_cone.yaml --delta 0.0345 --surface carpet
 grep -q 'infeasible: .*--allow-squeeze also tries the paper' "$tmp/out" \
   || { echo "FAIL: the cone's refusal does not point at --allow-squeeze"; cat "$tmp/out"; failures=$((failures + 1)); }
+expect 1 "" -- plan data/objects/beverage_container.yaml --delta 0.2
+! grep -q 'allow-squeeze' "$tmp/out" \
+  || { echo "FAIL: no antipodal pair, yet the refusal points at --allow-squeeze"; cat "$tmp/out"; failures=$((failures + 1)); }
 expect 0 "" -- plan data/objects/abs_cone.yaml --delta 0.0345 --surface carpet --allow-squeeze
 grep -q "solved, .*NOTE: relies on the fingers squeezing (the paper's model)" "$tmp/out" \
   || { echo "FAIL: the cone's squeezing plan is not marked"; cat "$tmp/out"; failures=$((failures + 1)); }
