@@ -92,8 +92,8 @@ std::string PlanLabel(const PlanningProblem& problem, const Plan& plan) {
 }
 
 // With the paper's model allowed: with the fingers exactly across parallel faces, the
-// 8- and 64-gons plan only in it (docs/planner.md), so their times include every
-// squeeze-free pass failing first.
+// 8- to 128-gons plan only in it (docs/planner.md), so their times include every
+// start's squeeze-free passes failing first.
 void BM_AnalyticPlan(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const PlanningProblem problem = RegularPolygonProblem(n);

@@ -113,9 +113,8 @@ int RunPlan(const PlanOptions& o) {
     options.allow_squeeze = o.allow_squeeze;
     plan = PlanAnalytic(problem, options, &info);
     // The paper's model needs antipodal pairs too: no hint where there are none.
-    const bool has_pairs =
-        !FindAntipodalPairs(problem.object.polygon, problem.gripper.delta, problem.mu_finger).empty();
-    if (plan.status == "infeasible" && !o.allow_squeeze && has_pairs) {
+    if (plan.status == "infeasible" && !o.allow_squeeze &&
+        !FindAntipodalPairs(problem.object.polygon, problem.gripper.delta, problem.mu_finger).empty()) {
       plan.reason += " (squeeze-free plans only; --allow-squeeze also tries the paper's model)";
     }
     plan.seed = o.seed.value_or(0);
