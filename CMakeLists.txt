@@ -52,6 +52,7 @@ add_library(tippick SHARED
   src/mechanics/antipodal.cc
   src/planning/plan.cc
   src/planning/robustness.cc
+  src/planning/standoff.cc
   src/planning/analytic_planner.cc
   src/planning/verify.cc
   src/planning/collision.cc

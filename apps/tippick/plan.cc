@@ -135,6 +135,7 @@ int RunPlan(const PlanOptions& o) {
     options.planner = ompl_name;
     options.time_limit = o.time_limit;
     options.seed = o.seed.value_or(1);
+    options.model.tip_clearance = o.tip_clearance;
     SeedOmplOnce(options.seed);  // before OMPL makes its first generator
     SetOmplConsole(o.verbose);
     plan = PlanOmpl(problem, options);
@@ -180,7 +181,7 @@ void RegisterPlan(CLI::App& app, int& exit_code) {
                 "lift only where the fingers need at most this total normal force to hold the object, N "
                 "(default: no bound)");
   c->add_option("--tip-clearance", o->tip_clearance,
-                "analytic planner: while tipping, the finger the object does not need stands this far off "
+                "while tipping, the finger the object does not need stands this far off "
                 "its face, m (default 0.0002; 0: both fingers on the object)");
   c->add_flag("--allow-squeeze", o->allow_squeeze,
               "analytic planner: where no squeeze-free plan exists, fall back to the paper's model, whose "

@@ -36,6 +36,7 @@
 #include "tippick/mechanics/antipodal.h"
 #include "tippick/mechanics/equilibrium.h"
 #include "planning/quasistatic.h"
+#include "planning/standoff.h"
 #include "planning/number_text.h"
 #include "tippick/planning/robustness.h"
 #include "tippick/planning/verify.h"
@@ -538,52 +539,15 @@ class Procedure {
   // Where the idle finger stands at `pose` with the gripper turned by `turn` about the
   // holding finger.
   Vec2 IdleAt(int holder, double turn, const Vec3& pose) const {
-    const Vec2 h = FingerW(holder == 0 ? f1_ : f2_, pose);
-    const Vec2 q = FingerW(holder == 0 ? f2_ : f1_, pose);
-    return h + Rotate(turn, Vec2(q - h));
+    return quasistatic::IdleAt(FingerW(holder == 0 ? f1_ : f2_, pose), FingerW(holder == 0 ? f2_ : f1_, pose), turn);
   }
 
-  // The gripper's turn about `holder`, away from the object, that puts the idle finger
-  // tip_clearance off it (to 1.05 clearances; the smallest such turn up to 10 degrees,
-  // found on a 0.025 degree grid and bisected), or else as far off as such a turn gets
-  // it, if that is at least a quarter clearance (parallel faces less than a clearance
-  // narrower than delta: the finger line then ends on their normal). Nothing when the
-  // finger line is within 3 degrees of the idle face's normal (turning barely moves
-  // the finger off), or the finger would come within its radius of the ground.
+  // The gripper's turn about `holder` that stands the idle finger off (standoff.h).
   std::optional<double> IdleTurn(int holder, const Vec3& pose) const {
-    const double clearance = s_.options.tip_clearance;
-    const Vec2 h = FingerW(holder == 0 ? f1_ : f2_, pose);
+    const Finger& h = holder == 0 ? f1_ : f2_;
     const Finger& idle = holder == 0 ? f2_ : f1_;
-    const double rate = Cross(FingerW(idle, pose) - h, -NormalW(idle, pose));  // d(distance)/d(turn)
-    if (std::abs(rate) < std::sin(3 * kPi / 180) * s_.delta) return std::nullopt;
-    const double away = rate > 0 ? 1.0 : -1.0;
-    const auto off_by = [&](double turn) {
-      const Vec2 p_B = Rotate(-pose.z(), Vec2(IdleAt(holder, away * turn, pose) - pose.head<2>()));
-      const double d = s_.polygon.BoundaryDistance(p_B);
-      return s_.polygon.ContainsStrictly(p_B, 0.0) ? -d : d;
-    };
-    constexpr int kSteps = 400;
-    const double step = 10 * kPi / 180 / kSteps;
-    std::optional<double> turn;
-    double best = 0.0, best_turn = 0.0;
-    for (int k = 1; k <= kSteps && !turn; ++k) {
-      const double d = off_by(k * step);
-      if (d > best) {
-        best = d;
-        best_turn = k * step;
-      }
-      if (d >= clearance) {
-        double lo = (k - 1) * step, hi = k * step;  // off_by(lo) < clearance <= off_by(hi)
-        for (int it = 0; it < 30 && off_by(hi) > 1.05 * clearance; ++it) {
-          const double mid = 0.5 * (lo + hi);
-          (off_by(mid) >= clearance ? hi : lo) = mid;
-        }
-        turn = hi;
-      }
-    }
-    if (!turn && best >= 0.25 * clearance) turn = best_turn;
-    if (!turn || IdleAt(holder, away * *turn, pose).y() < s_.finger_radius) return std::nullopt;
-    return away * *turn;
+    return quasistatic::IdleTurn(s_.polygon, pose, h.p_B, idle.p_B, s_.polygon.InwardNormal(idle.edge), s_.delta,
+                                 s_.options.tip_clearance, s_.finger_radius);
   }
 
   // Turns the gripper about the holder from turn_ to `to` with the object still,

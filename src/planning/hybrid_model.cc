@@ -18,12 +18,14 @@
 #include "tippick/planning/hybrid_model.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "tippick/errors.h"
 #include "tippick/mechanics/antipodal.h"
 #include "tippick/mechanics/equilibrium.h"
 #include "planning/quasistatic.h"
+#include "planning/standoff.h"
 
 namespace tippick::hybrid {
 namespace {
@@ -394,6 +396,102 @@ struct Model::Impl {
     Record(trace, pose, f, ToWorld(pose, f.f1.p_B), ToWorld(pose, f.f2.p_B), phase, margin);
   }
 
+  // --- the idle finger standing off while tipping (ModelOptions::tip_clearance) --------
+  // Only the recording: the search's states have both fingers on the object, and the
+  // ground and one finger certify every tip increment. The trace stands the finger
+  // the object does not need off its face (standoff.h), as the analytic planner's
+  // does: from the start of a tip (or the first increment that allows it) until the
+  // holder gives out, an obstacle or the ground is in the idle finger's way, or a lift
+  // or a regrasp needs both fingers (a swing about the holder goes on from the standoff).
+
+  // Ground and finger i (0, 1) alone hold the object at `pose`: the margin, or -inf.
+  double HolderMargin(const Fingers& f, int i, const Vec3& pose) const {
+    const BoundaryPoint& b = i == 0 ? f.f1 : f.f2;
+    if (!AboveGround(ToWorld(pose, b.p_B))) return -INFINITY;
+    return WithOneFinger(GroundContacts(VerticesW(pose)), b, pose);
+  }
+
+  // The idle finger, with the gripper turned by `turn` about `holder`, is above the
+  // ground and clear of the obstacles, and the arm takes the fingers.
+  bool StandoffClear(const State& s, const Vec3& pose, const Fingers& f, int holder, double turn) const {
+    std::array<Vec2, 2> w{ToWorld(pose, f.f1.p_B), ToWorld(pose, f.f2.p_B)};
+    const std::size_t idle = holder == 0 ? 1 : 0;
+    w[idle] = IdleAt(w[static_cast<std::size_t>(holder)], w[idle], turn);
+    if (!AboveGround(w[idle])) return false;
+    if (arm && !ArmTakes(Base(s), w[0], w[1])) return false;
+    return !Collides(pose, w[0], w[1], false);
+  }
+
+  // A tip waypoint at `pose`: both fingers on the object, or the holder alone with the
+  // other standing off.
+  void RecordTip(Trace* trace, const Vec3& pose, const Fingers& f, double margin) const {
+    const Vec2 f1_W = ToWorld(pose, f.f1.p_B), f2_W = ToWorld(pose, f.f2.p_B);
+    if (trace->holder < 0 || trace->turn == 0.0) {
+      Record(trace, pose, f, f1_W, f2_W, Phase::kBoth, margin);
+    } else if (trace->holder == 0) {
+      Record(trace, pose, f, f1_W, IdleAt(f1_W, f2_W, trace->turn), Phase::kOnlyFinger1, margin);
+    } else {
+      Record(trace, pose, f, IdleAt(f2_W, f1_W, trace->turn), f2_W, Phase::kOnlyFinger2, margin);
+    }
+  }
+
+  // Waypoints of a turn of the gripper about the holder from trace->turn to `to`, at
+  // most max_travel of finger travel apart, the object still.
+  int TurnSteps(double from, double to) const {
+    return static_cast<int>(std::ceil(std::abs(to - from) * problem.gripper.delta / options.max_travel));
+  }
+  void TurnIdle(Trace* trace, const Vec3& pose, const Fingers& f, double to) const {
+    const double from = trace->turn, margin = HolderMargin(f, trace->holder, pose);
+    const int steps = TurnSteps(from, to);
+    for (int k = 1; k <= steps; ++k) {
+      trace->turn = k == steps ? to : from + (to - from) * k / steps;
+      RecordTip(trace, pose, f, margin);
+    }
+    trace->turn = to;
+  }
+
+  // With both fingers on the object at state s, before the increment to `next`: the
+  // finger the object needs least stands off, where it can (the other holds it alone,
+  // here and at `next`, with the larger margin).
+  void StandOff(Trace* trace, const State& s, const State& next, const Fingers& f) const {
+    if (!(options.tip_clearance > 0) || trace->holder >= 0) return;
+    const Vec3 pose = Pose(s), next_pose = Pose(next);
+    const double m0 = std::min(HolderMargin(f, 0, pose), HolderMargin(f, 0, next_pose));
+    const double m1 = std::min(HolderMargin(f, 1, pose), HolderMargin(f, 1, next_pose));
+    if (!(std::max(m0, m1) >= -kMarginTol)) return;
+    const int holder = m1 > m0 ? 1 : 0;
+    const BoundaryPoint& h = holder == 0 ? f.f1 : f.f2;
+    const BoundaryPoint& idle = holder == 0 ? f.f2 : f.f1;
+    const std::optional<double> turn =
+        IdleTurn(poly, pose, h.p_B, idle.p_B, poly.InwardNormal(idle.edge), problem.gripper.delta,
+                 options.tip_clearance, problem.gripper.finger_radius);
+    if (!turn) return;
+    const int steps = TurnSteps(0.0, *turn);
+    for (int k = 1; k <= steps; ++k) {
+      if (!StandoffClear(s, pose, f, holder, *turn * k / steps)) return;
+    }
+    if (!StandoffClear(next, next_pose, f, holder, *turn)) return;
+    trace->holder = holder;
+    trace->turn = 0.0;
+    TurnIdle(trace, pose, f, *turn);
+  }
+
+  // Both fingers back on the object at `pose`.
+  void StandBack(Trace* trace, const Vec3& pose, const Fingers& f) const {
+    if (trace->holder < 0) return;
+    TurnIdle(trace, pose, f, 0.0);
+    trace->holder = -1;
+  }
+
+  // The standoff can go on to state `next`: the holder still holds there alone and
+  // the idle finger stays clear.
+  bool StandoffHolds(const Trace& trace, const State& next, const Fingers& f) const {
+    if (trace.holder < 0) return true;
+    const Vec3 pose = Pose(next);
+    return HolderMargin(f, trace.holder, pose) >= -kMarginTol &&
+           StandoffClear(next, pose, f, trace.holder, trace.turn);
+  }
+
   // --- operations -------------------------------------------------------------------
 
   // Where the arm can put finger 1 on a resting object: a boundary point link_a
@@ -564,6 +662,7 @@ struct Model::Impl {
         break;
       }
       if (trace) {
+        if (!StandoffHolds(*trace, next, *f)) StandBack(trace, pose, *f);
         // Type I while the CoM is right of the pivot, Type II once it is left.
         const bool com_right = ToWorld(next_pose, com_B).x() > pivot_W.x();
         const char* type = com_right ? "I" : "II";
@@ -579,7 +678,8 @@ struct Model::Impl {
           step.pole = pivot_W;
           AddStep(trace, step);
         }
-        RecordAt(trace, next, *f, Phase::kBoth, margin);
+        StandOff(trace, cur, next, *f);
+        RecordTip(trace, next_pose, *f, trace->holder >= 0 ? HolderMargin(*f, trace->holder, next_pose) : margin);
       }
       turned += phi;
       cur = next;
@@ -711,9 +811,21 @@ struct Model::Impl {
       step.about = about_finger1 ? "finger1" : "finger2";
       step.from_edge = move.edge;
       step.to_edge = landing->point.edge;
+      // A moving finger standing off about the staying one is already on its way
+      // out: the swing goes on from there. Otherwise both fingers touch first.
+      const int stay_index = about_finger1 ? 0 : 1;
+      const double done = trace->holder == stay_index && trace->turn * landing->swing > 0 &&
+                                  std::abs(trace->turn) < std::abs(landing->swing)
+                              ? trace->turn
+                              : 0.0;
+      if (done == 0.0) StandBack(trace, pose, *f);
+      trace->holder = -1;
+      trace->turn = 0.0;
       AddStep(trace, step);
-      for (int k = 1; k < record_n; ++k) {
-        const Vec2 p_W = ToWorld(pose, swung(k, record_n));
+      const int rest_n = std::max(1, static_cast<int>(std::ceil(std::abs(landing->swing - done) / per)));
+      for (int k = 1; k < rest_n; ++k) {
+        const double a = start + done + (landing->swing - done) * k / rest_n;
+        const Vec2 p_W = ToWorld(pose, Vec2(stay.p_B + problem.gripper.delta * Vec2(std::cos(a), std::sin(a))));
         if (about_finger1) {
           Record(trace, pose, *f, stay_W, p_W, Phase::kOnlyFinger1, hold);
         } else {
@@ -746,6 +858,7 @@ struct Model::Impl {
       return Vec3(base + Vec3(d.x(), d.y(), 0));
     };
     if (trace) {
+      StandBack(trace, base, *f);
       PlanStep step;
       step.kind = "lift";
       AddStep(trace, step);
@@ -776,6 +889,7 @@ Model::Model(const PlanningProblem& problem, const ModelOptions& options) {
 Model::~Model() = default;
 
 const PlanningProblem& Model::problem() const { return impl_->problem; }
+const ModelOptions& Model::options() const { return impl_->options; }
 int Model::vertex_count() const { return impl_->n; }
 double Model::perimeter() const { return impl_->perimeter; }
 Vec3 Model::Pose(const State& s) const { return impl_->Pose(s); }
@@ -880,6 +994,15 @@ std::vector<State> Model::GraspedStartStates(const std::vector<State>& starts) c
     }
   }
   return out;
+}
+
+bool Model::LiftHolds(const State& s, double cone_fraction) const {
+  if (s.grasp >= kMaxModes || IsLifted(s)) return false;
+  const std::optional<Impl::Fingers> f = impl_->FingersOf(s);
+  if (!f) return false;
+  State up = s;
+  up.pivot += vertex_count();
+  return impl_->LiftMargin(*f, Pose(up), cone_fraction) >= -kMarginTol;
 }
 
 bool Model::RecordApproach(const State& s, Trace* trace) const { return impl_->Approached(s, trace); }

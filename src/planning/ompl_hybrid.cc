@@ -401,7 +401,8 @@ std::string HybridSetup::ToPlan(const oc::PathControl& path, bool simplify, Plan
   const State start = ModelState(path.getState(0));
   // Replays operations from the start; true when every state is valid and the
   // last one lifted.
-  auto replay = [&](const std::vector<Control>& list, hybrid::Trace* trace) {
+  // `end`, when given, gets the last state.
+  auto replay_to = [&](const std::vector<Control>& list, hybrid::Trace* trace, State* end) {
     State s = start;
     // A grasped start (an antipodal grasp offered to the search) begins with its approach.
     if (start.grasp != hybrid::kNoGrasp && !model.RecordApproach(start, trace)) return false;
@@ -409,7 +410,12 @@ std::string HybridSetup::ToPlan(const oc::PathControl& path, bool simplify, Plan
       s = model.Apply(s, c, trace);
       if (!model.IsValid(s)) return false;
     }
-    return model.IsLifted(s);
+    if (end) *end = s;
+    return true;
+  };
+  auto replay = [&](const std::vector<Control>& list, hybrid::Trace* trace) {
+    State end;
+    return replay_to(list, trace, &end) && model.IsLifted(end);
   };
   if (!replay(ops, nullptr)) return "internal error: the search's path does not replay in the model";
   const int found = static_cast<int>(ops.size());
@@ -431,6 +437,36 @@ std::string HybridSetup::ToPlan(const oc::PathControl& path, bool simplify, Plan
             ++i;
           }
         }
+      }
+    }
+  }
+  // A lift near the edge of the finger's friction cone holds only with the last bit of
+  // friction, and the search takes the first lift it meets (in the replay such lifts
+  // slip out: docs/simulation.md). Where the path lifts outside half the cone, it tips
+  // on first, up to three tips in either direction (the last tip's first), to where a
+  // lift within half the cone holds, as the analytic planner's first pass does: a tip
+  // ends where such a lift first becomes possible.
+  const double half_cone = 0.5 * model.options().lift_cone_fraction;
+  State before_lift;
+  std::vector<Control> head(ops.begin(), ops.empty() ? ops.end() : ops.end() - 1);
+  if (!ops.empty() && ops.back().action == Action::kLift && replay_to(head, nullptr, &before_lift) &&
+      !model.LiftHolds(before_lift, half_cone)) {
+    double last_tip = 1.0;
+    for (const Control& c : head) {
+      if (c.action == Action::kTip) last_tip = c.a > 0 ? 1.0 : -1.0;
+    }
+    bool deepened = false;
+    for (int tips = 1; tips <= 3 && !deepened; ++tips) {
+      for (const double dir : {last_tip, -last_tip}) {
+        std::vector<Control> deeper = head;
+        deeper.insert(deeper.end(), static_cast<std::size_t>(tips), Control{Action::kTip, dir, 0.0});
+        State end;
+        if (!replay_to(deeper, nullptr, &end) || !model.LiftHolds(end, half_cone)) continue;
+        deeper.push_back(ops.back());
+        if (!replay(deeper, nullptr)) continue;
+        ops = std::move(deeper);
+        deepened = true;
+        break;
       }
     }
   }

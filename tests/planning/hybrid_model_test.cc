@@ -740,7 +740,8 @@ struct SideGrasp {
 TEST_CASE("tip: rotation about the left corner (ccw) or the right corner (cw), in closed form", "[hybrid]") {
   const SideGrasp g;
   const PlanningProblem problem = MakeProblem(Box(), g.delta);
-  const ModelOptions options;
+  ModelOptions options;
+  options.tip_clearance = 0.0;  // both fingers ride on the box (the standoff: its own test)
   const Model model(problem, options);
   const State start = model.StartStates().front();
   Trace approach;
@@ -807,6 +808,137 @@ TEST_CASE("tip: rotation about the left corner (ccw) or the right corner (cw), i
     CHECK(model.Apply(grasped, Control{Action::kTip, 0.0, 0}).grasp == kBroken);
   }
   SECTION("tipping needs fingers") { CHECK(model.Apply(start, Control{Action::kTip, 0.5, 0}).grasp == kBroken); }
+}
+
+// The idle finger stands off while the box tips (ModelOptions::tip_clearance). Tipping
+// CCW about v0 with the CoM right of it, only the right face's finger (finger 1: its
+// push -x at height y1 has the moment y1 F about v0, CCW) can hold the box; the left
+// face's push (+x) turns it CW. So finger 2 stands off: the gripper turns about finger 1
+// until finger 2 is 0.2-0.21 mm off the left face (the faces are 2 mm narrower than
+// delta, so the whole clearance is reached), with the box still, and stays so.
+TEST_CASE("tip: the finger the box does not need stands off, the gripper turned about the holder", "[hybrid]") {
+  const SideGrasp g;
+  const PlanningProblem problem = MakeProblem(Box(), g.delta);
+  const ModelOptions options;
+  REQUIRE(options.tip_clearance == 0.0002);
+  const Model model(problem, options);
+  const State start = model.StartStates().front();
+  Trace trace;
+  const State grasped = Grasp(model, start, RightFace(g.y1), Vec2(0.0, g.y2), &trace);
+  const std::array<Vec2, 2> fingers0 = trace.waypoints.back().fingers;
+  const std::size_t first = trace.waypoints.size();
+  const double phi = 0.35;  // short of the CoM crossing over v0, at atan(W / H) = 0.559 rad
+  const State s = model.Apply(grasped, Control{Action::kTip, phi / options.max_tip, 0}, &trace);
+  REQUIRE(s.grasp == grasped.grasp);
+  CHECK(s.theta == Approx(phi).margin(1e-12));  // the search's state: as without the standoff
+  const Vec2 pivot(-kW / 2, 0);
+  const std::vector<Vec2>& body = problem.object.polygon.vertices();
+  int off = 0, turning = 0;
+  for (std::size_t k = first; k < trace.waypoints.size(); ++k) {
+    const Waypoint& w = trace.waypoints[k];
+    INFO("waypoint " << k);
+    CHECK((w.fingers[0] - RotAbout(fingers0[0], pivot, w.object_pose.z())).norm() < 1e-12);
+    bool on1 = false, on2 = false;
+    for (const PlanContact& c : w.contacts) {
+      on1 = on1 || c.with == "finger1";
+      on2 = on2 || c.with == "finger2";
+    }
+    CHECK(on1);
+    const std::vector<Vec2> poly = WorldPolygon(body, w.object_pose);
+    if (on2) {
+      CHECK((w.fingers[1] - RotAbout(fingers0[1], pivot, w.object_pose.z())).norm() < 1e-12);
+    } else {
+      ++off;
+      const double gap = BoundaryDistance(poly, w.fingers[1]);
+      CHECK_FALSE(StrictlyInside(poly, w.fingers[1], 0.0));
+      CHECK(gap <= 1.05 * options.tip_clearance * (1 + 1e-9));
+      if (w.object_pose == trace.waypoints[k - 1].object_pose) {
+        ++turning;  // the gripper turning, the box still
+      } else {
+        CHECK(gap >= options.tip_clearance * (1 - 1e-9));
+      }
+    }
+    // The listed contacts hold the box (the equilibrium module on them).
+    std::vector<Contact> contacts;
+    for (const PlanContact& c : w.contacts) contacts.push_back(Contact{c.point, c.normal, c.mu});
+    CHECK(CheckEquilibrium(contacts, kBoxMass, World(w.object_pose, kBoxCom), problem.gravity).margin >= -1e-9);
+  }
+  CHECK(turning >= 1);
+  CHECK(off >= turning + static_cast<int>(std::ceil(phi / options.max_rotation)));  // off at every increment
+  CheckTraceDensity(trace, options, g.delta);
+
+  SECTION("with tip_clearance 0 both fingers stay on the box") {
+    ModelOptions touching = options;
+    touching.tip_clearance = 0.0;
+    const Model rigid(problem, touching);
+    Trace t;
+    const State r = rigid.Apply(grasped, Control{Action::kTip, phi / options.max_tip, 0}, &t);
+    CHECK(r.theta == s.theta);
+    for (const Waypoint& w : t.waypoints) {
+      int fingers = 0;
+      for (const PlanContact& c : w.contacts) fingers += c.with != "ground";
+      CHECK(fingers == 2);
+    }
+  }
+  SECTION("a swing about finger 1 goes on from the standoff when it turns the same way") {
+    // Finger 1 now the higher one (y2 + 14.3 mm on the right face, finger 2 at y1 on the
+    // left): finger 2 stands off turning CW about finger 1 (CCW would take it into the
+    // box), and a CW swing takes it up the left face to 14.3 mm above finger 1, the
+    // gripper's bar above the box; a CCW one would swing it down towards the ground.
+    Trace t0;
+    const State high = Grasp(model, start, RightFace(g.y2), Vec2(0.0, g.y1), &t0);
+    const State tipped = model.Apply(high, Control{Action::kTip, phi / options.max_tip, 0}, &t0);
+    REQUIRE(tipped.grasp == high.grasp);
+    REQUIRE(t0.holder == 0);  // finger 1 holds, finger 2 stands off
+    const Waypoint last = t0.waypoints.back();
+    const Vec2 nominal = World(model.Pose(tipped), Vec2(0.0, g.y1)) - last.fingers[0];
+    const Vec2 actual = last.fingers[1] - last.fingers[0];
+    const double turn = std::atan2(Cross(nominal, actual), nominal.dot(actual));
+    CHECK(turn < -1e-4);
+    for (const double dir : {-1.0, 1.0}) {
+      INFO("swing direction " << dir);
+      Trace t = t0;
+      const State r = model.Apply(tipped, Control{Action::kRegraspAbout1, dir, 0}, &t);
+      if (dir > 0) {
+        CHECK(r.grasp == kBroken);
+        continue;
+      }
+      REQUIRE(r.grasp != kBroken);
+      const PlanStep& step = t.steps.back();
+      REQUIRE(step.kind == "regrasp");
+      // No waypoint turns finger 2 back: the first of the swing is at most one swing
+      // increment beyond the standoff, further the same way.
+      const Waypoint& w = t.waypoints[t0.waypoints.size()];
+      CHECK(w.step == static_cast<int>(t.steps.size()) - 1);
+      const Vec2 b = w.fingers[1] - w.fingers[0];
+      const double further = -std::atan2(Cross(actual, b), actual.dot(b));
+      CHECK(further > 0);
+      CHECK(further <= std::min(options.max_rotation, options.max_travel / g.delta) + 1e-12);
+      // It lands where the circle about finger 1 meets the left face again.
+      CHECK((Body(t.waypoints.back().object_pose, t.waypoints.back().fingers[1]) - Vec2(0.0, 2 * g.y2 - g.y1)).norm() <
+            1e-9);
+      CheckTraceDensity(t, options, g.delta);
+    }
+    // The same swing with both fingers on the box through the tip covers the whole arc,
+    // at the same density: more waypoints, by the standoff's turn over the increment.
+    ModelOptions touching = options;
+    touching.tip_clearance = 0.0;
+    const Model rigid(problem, touching);
+    Trace t1, t2 = t0;
+    const State high1 = Grasp(rigid, start, RightFace(g.y2), Vec2(0.0, g.y1), &t1);
+    const State tipped1 = rigid.Apply(high1, Control{Action::kTip, phi / options.max_tip, 0}, &t1);
+    REQUIRE(rigid.Apply(tipped1, Control{Action::kRegraspAbout1, -1.0, 0}, &t1).grasp != kBroken);
+    REQUIRE(model.Apply(tipped, Control{Action::kRegraspAbout1, -1.0, 0}, &t2).grasp != kBroken);
+    const auto swing_waypoints = [](const Trace& t) {
+      return std::count_if(t.waypoints.begin(), t.waypoints.end(),
+                           [&](const Waypoint& w) { return w.step == static_cast<int>(t.steps.size()) - 1; });
+    };
+    const double per = std::min(options.max_rotation, options.max_travel / g.delta);
+    const double swing = 2 * std::atan2(g.y2 - g.y1, kW);  // the arc between the two left-face points
+    CHECK(swing_waypoints(t1) == static_cast<long>(std::ceil(swing / per)));
+    CHECK(swing_waypoints(t2) == static_cast<long>(std::ceil((swing - std::abs(turn)) / per)));
+    CHECK((t1.waypoints.back().fingers[1] - t2.waypoints.back().fingers[1]).norm() < 1e-12);
+  }
 }
 
 // Finger 1 on the right face at 70 mm, finger 2 on the top 15 mm away, at
@@ -1206,9 +1338,21 @@ TEST_CASE("lift: refused with the fingers on the sides, done with a finger under
     CHECK(up.grasp == on.grasp);
     CHECK(model.IsLifted(up));
   }
-  const std::size_t first_lift = trace.waypoints.size();
+  const std::size_t before_lift = trace.waypoints.size();
   const State lifted = model.Apply(s, Control{Action::kLift, 0, 0}, &trace);
   REQUIRE(lifted.grasp != kBroken);
+  // A finger standing off from the tip comes back onto the box first, the box still.
+  std::size_t first_lift = before_lift;
+  while (first_lift < trace.waypoints.size() &&
+         trace.waypoints[first_lift].step != static_cast<int>(trace.steps.size()) - 1) {
+    CHECK(trace.waypoints[first_lift].object_pose == model.Pose(s));
+    ++first_lift;
+  }
+  if (first_lift > before_lift) {  // the last of them has both fingers on the box
+    int fingers = 0;
+    for (const PlanContact& c : trace.waypoints[first_lift - 1].contacts) fingers += c.with != "ground";
+    CHECK(fingers == 2);
+  }
   CHECK(model.IsLifted(lifted));
   CHECK(model.IsValid(lifted));
   CHECK(model.GoalDistance(lifted) == 0.0);

@@ -1,5 +1,6 @@
 #include "tippick/planning/ompl_planner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -68,6 +69,61 @@ TEST_CASE("OMPL: every planner picks the beverage container with a verified plan
     CHECK(plan.planner == "ompl:" + name);
     CHECK(plan.seed == 1);
     CheckSolvedPlan(plan, problem);
+  }
+}
+
+// The finger under the object at the end of the lift: its inward normal's angle from
+// the vertical (the smaller of the two fingers'), rad.
+double LiftTilt(const Plan& plan) {
+  double best = INFINITY;
+  for (const PlanContact& c : plan.waypoints.back().contacts) {
+    if (c.with != "ground") best = std::min(best, std::acos(std::clamp(c.normal.y(), -1.0, 1.0)));
+  }
+  return best;
+}
+
+TEST_CASE("OMPL: where a lift within half the friction cone is a few tips away, the plan lifts there", "[ompl]") {
+  // The search takes the first lift it meets, often at the cone's edge (26.6 degrees
+  // for mu 0.5), where the held container slips in the replay; the plan tips on to
+  // where the under finger is within half the cone (13.3 degrees) of the vertical.
+  const PlanningProblem problem = MakeProblem(Container(), 0.059);
+  const double half_cone = 0.5 * std::atan(problem.mu_finger);
+  for (const std::string& name : OmplPlannerNames()) {
+    INFO(name);
+    const Plan plan = PlanOmpl(problem, Options(name, 1));
+    CheckSolvedPlan(plan, problem);
+    CHECK(LiftTilt(plan) <= half_cone + 1e-9);
+  }
+}
+
+TEST_CASE("OMPL: while the box tips, the finger it does not need stands off its face", "[ompl]") {
+  // A 50 x 80 mm box, delta 52 mm: two fingers on a chord of its parallel sides.
+  const PlanningProblem problem = MakeProblem(MakeObject("box", {{0, 0}, {0.05, 0}, {0.05, 0.08}, {0, 0.08}}, 0.1), 0.052);
+  const hybrid::ModelOptions model;
+  for (const std::string& name : OmplPlannerNames()) {
+    INFO(name);
+    const Plan plan = PlanOmpl(problem, Options(name, 1));
+    CheckSolvedPlan(plan, problem);
+    int off = 0;
+    for (const Waypoint& w : plan.waypoints) {
+      if (plan.steps[static_cast<std::size_t>(w.step)].kind != "tip") continue;
+      bool on[2] = {false, false};
+      for (const PlanContact& c : w.contacts) {
+        if (c.with == "finger1") on[0] = true;
+        if (c.with == "finger2") on[1] = true;
+      }
+      REQUIRE((on[0] || on[1]));
+      for (int f = 0; f < 2; ++f) {
+        if (on[f]) continue;
+        ++off;
+        // Off the box by at most 1.05 clearances (less while the gripper turns).
+        const Polygon box = problem.object.polygon;
+        const Vec2 p_B = Rotate(-w.object_pose.z(), Vec2(w.fingers[f] - w.object_pose.head<2>()));
+        CHECK_FALSE(box.ContainsStrictly(p_B, 0.0));
+        CHECK(box.BoundaryDistance(p_B) <= 1.05 * model.tip_clearance * (1 + 1e-9));
+      }
+    }
+    CHECK(off > 0);
   }
 }
 

@@ -59,6 +59,11 @@ struct ModelOptions {
   /// its friction cone's half-angle from the vertical (1: anywhere in the cone, as
   /// the analytic planner's second pass; tips also stop at half of it).
   double lift_cone_fraction = 1.0;
+  /// While tipping, the finger the object does not need stands this far off its face,
+  /// m, in the recorded plan (as AnalyticPlannerOptions::tip_clearance; 0 keeps both
+  /// on the object). Only the trace changes: the search's states, whose operations
+  /// the ground and one finger certify, stay the same.
+  double tip_clearance = 0.0002;
 };
 
 /// Dense, certified record of operations, in the plan file's terms.
@@ -67,6 +72,11 @@ struct Trace {
   std::vector<Waypoint> waypoints;
   int regrasps = 0;
   double min_margin = INFINITY;  ///< smallest equilibrium margin (m) of the certifying contact sets
+  /// Where the recording stands: the finger holding the object alone while the other
+  /// stands off (0: finger 1, 1: finger 2), -1 with both on it; and the gripper's turn
+  /// about the holder that stands the other off, rad.
+  int holder = -1;
+  double turn = 0.0;
 };
 
 /// The model of one planning problem. Thread-compatible: const methods may run concurrently.
@@ -79,6 +89,7 @@ class Model {
   Model& operator=(const Model&) = delete;
 
   const PlanningProblem& problem() const;
+  const ModelOptions& options() const;
   int vertex_count() const;
   double perimeter() const;
 
@@ -109,6 +120,12 @@ class Model {
   /// friction; lifted: the finger under the object with friction and the other
   /// frictionless); no collision with the scene's obstacles.
   bool IsValid(const State& s) const;
+
+  /// For a grasped state on the ground: the lift's equilibrium criterion (IsValid's,
+  /// lifted) holds with the under finger's normal within `cone_fraction` of its
+  /// friction cone's half-angle from the vertical. Only the mechanics: the lift
+  /// operation also checks its way up for collisions.
+  bool LiftHolds(const State& s, double cone_fraction) const;
 
   /// 0 for a lifted state; otherwise a rough distance to a lift: the smallest angle
   /// (rad) of a finger normal from the vertical, 1 + pi with no grasp.
