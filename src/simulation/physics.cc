@@ -339,6 +339,23 @@ SimulationResult SimulatePlan(const Plan& plan, const SimulationSettings& settin
     const double swing = Cross(before.fingers[1] - before.fingers[0], w.fingers[1] - w.fingers[0]);
     landings.push_back(Landing{k, swing >= 0 ? 1.0 : -1.0});
   }
+  // The lift is guarded likewise where finger 2 is the upper finger (the one whose
+  // push the lift needs; motor 2 turns it about finger 1): at the last waypoint on the
+  // ground it turns on into its face until it presses. A lift that follows a regrasp
+  // has its landing guarded already; one that follows a tip may start with finger 2
+  // off its planned point when the pivot has slid.
+  for (std::size_t k = 1; k < plan.waypoints.size() && !place; ++k) {
+    const auto s_k = static_cast<std::size_t>(plan.waypoints[k].step);
+    if (s_k >= plan.steps.size() || plan.steps[s_k].kind != "lift") continue;
+    const Waypoint& ground = plan.waypoints[k - 1];
+    const PlanContact* c1 = FindContact(ground, "finger1");
+    const PlanContact* c2 = FindContact(ground, "finger2");
+    if (c1 && c2 && c2->normal.y() < c1->normal.y() && (landings.empty() || landings.back().waypoint < k - 1)) {
+      const double into = Cross(ground.fingers[1] - ground.fingers[0], c2->normal);  // > 0: CCW presses
+      landings.push_back(Landing{k - 1, into >= 0 ? 1.0 : -1.0});
+    }
+    break;
+  }
   std::size_t landing = 0;  // the next landing to guard
   double guard_turn = 0.0;  // finger 2's turn at it so far
   const std::size_t last = plan.waypoints.size() - 1;

@@ -10,6 +10,7 @@
 
 #include "simulation/simulation_test_util.h"
 #include "tippick/geometry/polygon.h"
+#include "tippick/planning/ompl_planner.h"
 #include "tippick/simulation/monte_carlo.h"
 #include "tippick/simulation/physics.h"
 
@@ -116,6 +117,44 @@ TEST_CASE("a regrasp lands finger 2 by a force guard: off by the pivot's slide, 
   // The wait shows in the simulated time: longer than the unguarded plan's would be.
   SimulationSettings rubber_like;
   CHECK(guarded.sim_time > rubber_like.settle_time + plan.waypoints.back().t + rubber_like.hold_time);
+}
+
+TEST_CASE("the lift is guarded too: finger 2 above the object turns on until it presses", "[simulation][landing]") {
+  // ompl:RRT's plan of the container on MDF (seed 1) sets its grasp by a regrasp at
+  // rest and lifts straight after the tip, finger 2 the upper finger. The pivot slides
+  // 0.9 mm in the tip and finger 2 comes off its face: lifted blind, the container
+  // slips out of the grasp (finger 2 runs 3 mm along the taper); guarded, the lift
+  // waits while finger 2 turns on until it presses.
+  OmplPlannerOptions options;
+  options.planner = "RRT";
+  options.seed = 1;
+  options.time_limit = 20.0;
+  const Plan plan = PlanOmpl(test::BundledProblem("beverage_container", 0.059, "mdf"), options);
+  REQUIRE(plan.status == "solved");
+  // No regrasp between the tip and the lift: only the lift's guard can act there.
+  std::size_t lift = 0;
+  while (plan.steps[lift].kind != "lift") ++lift;
+  REQUIRE(lift >= 1);
+  CHECK(plan.steps[lift - 1].kind == "tip");
+  const PlanContact* upper = nullptr;
+  for (const Waypoint& w : plan.waypoints) {
+    if (w.step != static_cast<int>(lift)) continue;
+    for (const PlanContact& c : w.contacts) {
+      if (!upper || c.normal.y() < upper->normal.y()) upper = &c;
+    }
+    break;
+  }
+  REQUIRE(upper != nullptr);
+  CHECK(upper->with == "finger2");
+  SimulationSettings unguarded;
+  unguarded.landing_max_turn = 0.0;
+  const SimulationResult blind = SimulatePlan(plan, unguarded);
+  CHECK_FALSE(blind.success);
+  CHECK(blind.reason == FailureReason::kSlippedOutOfGrasp);
+  const SimulationResult guarded = SimulatePlan(plan);
+  RequireSuccess(guarded);
+  const SimulationSettings defaults;
+  CHECK(guarded.sim_time > defaults.settle_time + plan.waypoints.back().t + defaults.hold_time);
 }
 
 TEST_CASE("slip is sliding at the contacts, not the object turning with a compliant gripper",

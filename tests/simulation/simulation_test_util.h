@@ -10,9 +10,9 @@
 
 namespace tippick::test {
 
-/// A verified analytic plan of a bundled object (data/benchmarks/table1.yaml deltas).
-inline Plan BundledPlan(const std::string& object, double delta, const std::string& surface,
-                        const std::string& task = "pick", const AnalyticPlannerOptions& options = {}) {
+/// The planning problem of a bundled object (data/benchmarks/table1.yaml deltas).
+inline PlanningProblem BundledProblem(const std::string& object, double delta, const std::string& surface,
+                                      const std::string& task = "pick") {
   const SurfaceTable surfaces = BundledSurfaces();
   const ObjectModel model =
       ReadObjectFile(std::string(TIPPICK_SOURCE_DATA_DIR) + "/objects/" + object + ".yaml", surfaces);
@@ -20,7 +20,13 @@ inline Plan BundledPlan(const std::string& object, double delta, const std::stri
   problem.mu_ground = surfaces.at(surface);
   if (model.mu_finger) problem.mu_finger = *model.mu_finger;
   problem.task = task;
-  Plan plan = PlanAnalytic(problem, options);
+  return problem;
+}
+
+/// A verified analytic plan of a bundled object.
+inline Plan BundledPlan(const std::string& object, double delta, const std::string& surface,
+                        const std::string& task = "pick", const AnalyticPlannerOptions& options = {}) {
+  Plan plan = PlanAnalytic(BundledProblem(object, delta, surface, task), options);
   REQUIRE(plan.status == "solved");
   return plan;
 }
