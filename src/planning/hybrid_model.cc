@@ -483,6 +483,48 @@ struct Model::Impl {
     trace->holder = -1;
   }
 
+  // The holder cannot go on through the increment that turns state `cur` by `turn`
+  // about its pivot. Returns the state the recording then stands at, both fingers on
+  // the object or the other holding alone. As the analytic planner's handover: where a
+  // band of poses has both fingers holding alone (margins > 0), they switch in its
+  // middle with the object still; where the bands only meet (a box at the balance,
+  // both margins 0) the object turns across the meeting point with both on it, by at
+  // most 1 urad. Otherwise both turn back onto the object at `cur`, and the increment
+  // is made with both on it unless the other can hold it alone.
+  State HandOver(Trace* trace, const State& cur, double turn, const Fingers& f) const {
+    const int before = trace->holder;
+    const int after = 1 - before;
+    const auto at = [&](double t) {
+      State s = cur;
+      s.theta = cur.theta + t;
+      return s;
+    };
+    if (HolderMargin(f, after, Pose(cur)) < -kMarginTol) {
+      const auto old_holds = [&](double t) {
+        return HolderMargin(f, before, Pose(at(t))) > 0 && StandoffClear(at(t), Pose(at(t)), f, before, trace->turn);
+      };
+      const auto new_holds = [&](double t) { return HolderMargin(f, after, Pose(at(t))) > 0; };
+      // Bands [0, old_lo] and [new_hi, turn] (as fractions of the turn).
+      double old_lo = 0.0, old_hi = 1.0, new_lo = 0.0, new_hi = 1.0;
+      for (int it = 0; it < 50; ++it) {
+        const double a = 0.5 * (old_lo + old_hi), b = 0.5 * (new_lo + new_hi);
+        (old_holds(a * turn) ? old_lo : old_hi) = a;
+        (new_holds(b * turn) ? new_hi : new_lo) = b;
+      }
+      const double mid = 0.5 * (old_lo + new_hi);
+      const double off = std::min(old_lo, mid) * turn, on = std::max(new_hi, mid) * turn;
+      if (std::abs(off) > 1e-9 && std::abs(on - off) < 1e-6 && old_holds(off) && new_holds(on)) {
+        const State switch_off = at(off), switch_on = at(on);
+        RecordTip(trace, Pose(switch_off), f, HolderMargin(f, before, Pose(switch_off)));
+        StandBack(trace, Pose(switch_off), f);
+        if (on != off) RecordTip(trace, Pose(switch_on), f, HolderMargin(f, after, Pose(switch_on)));
+        return switch_on;
+      }
+    }
+    StandBack(trace, Pose(cur), f);
+    return cur;
+  }
+
   // The standoff can go on to state `next`: the holder still holds there alone and
   // the idle finger stays clear.
   bool StandoffHolds(const Trace& trace, const State& next, const Fingers& f) const {
@@ -662,7 +704,7 @@ struct Model::Impl {
         break;
       }
       if (trace) {
-        if (!StandoffHolds(*trace, next, *f)) StandBack(trace, pose, *f);
+        const State from = StandoffHolds(*trace, next, *f) ? cur : HandOver(trace, cur, dir * phi, *f);
         // Type I while the CoM is right of the pivot, Type II once it is left.
         const bool com_right = ToWorld(next_pose, com_B).x() > pivot_W.x();
         const char* type = com_right ? "I" : "II";
@@ -678,7 +720,7 @@ struct Model::Impl {
           step.pole = pivot_W;
           AddStep(trace, step);
         }
-        StandOff(trace, cur, next, *f);
+        StandOff(trace, from, next, *f);
         RecordTip(trace, next_pose, *f, trace->holder >= 0 ? HolderMargin(*f, trace->holder, next_pose) : margin);
       }
       turned += phi;

@@ -361,14 +361,31 @@ SimulationResult SimulatePlan(const Plan& plan, const SimulationSettings& settin
   const std::size_t last = plan.waypoints.size() - 1;
   std::array<Vec2, 2> away{Vec2::Zero(), Vec2::Zero()};
   if (place) {
-    // Back off along the outward normal of each finger's last contact.
-    for (int i = 0; i < 2; ++i) {
-      const std::string name = i == 0 ? "finger1" : "finger2";
-      for (std::size_t k = last + 1; k-- > 0;)
-        if (const PlanContact* c = FindContact(plan.waypoints[k], name)) {
-          away[static_cast<std::size_t>(i)] = -0.010 * c->normal.normalized();
-          break;
+    // Back off away from the object: along the outward normal of the face each finger
+    // ends on, or straight away from the nearest point of the object for a finger that
+    // ends standing off it. (Not a finger's last contact: it may be on another face,
+    // before a swing.)
+    const Waypoint& end = plan.waypoints[last];
+    const Polygon polygon(plan.polygon);
+    for (std::size_t f = 0; f < 2; ++f) {
+      const Vec2 p_B = Rotate(-end.object_pose.z(), Vec2(end.fingers[f] - end.object_pose.head<2>()));
+      const Vec2 d = p_B - polygon.ClosestBoundaryPoint(p_B);
+      Vec2 out_B = d.norm() > 0 ? Vec2(d.normalized()) : Vec2::Zero();
+      if (d.norm() <= 1e-5) {  // on a face: that face's outward normal
+        int face = 0;
+        double nearest = INFINITY;
+        for (int e = 0; e < polygon.size(); ++e) {
+          const Vec2 a = polygon.vertex(e), along = polygon.vertex(e + 1) - a;
+          const double t = std::clamp((p_B - a).dot(along) / along.squaredNorm(), 0.0, 1.0);
+          const double gap = (a + t * along - p_B).norm();
+          if (gap < nearest) {
+            nearest = gap;
+            face = e;
+          }
         }
+        out_B = -polygon.InwardNormal(face);
+      }
+      away[f] = 0.010 * Rotate(end.object_pose.z(), out_B);
     }
   }
 

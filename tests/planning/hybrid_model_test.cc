@@ -880,6 +880,29 @@ TEST_CASE("tip: the finger the box does not need stands off, the gripper turned 
       CHECK(fingers == 2);
     }
   }
+  SECTION("across the CoM's crossing over the pivot the holders switch with the box still") {
+    // Past atan(W / H) = 0.559 rad the CoM is left of v0 and only the left face's finger
+    // (finger 2) can hold the box back; the handover is cut at the balance, where both
+    // hold alone, so both fingers touch the box only while it turns by at most 1 urad.
+    Trace t = trace;
+    const State on = model.Apply(s, Control{Action::kTip, 1.0, 0}, &t);
+    REQUIRE(on.grasp == s.grasp);
+    REQUIRE(on.theta > std::atan2(kW, kH) + 0.05);
+    bool f1_held = false, f2_held = false;
+    for (std::size_t k = trace.waypoints.size(); k < t.waypoints.size(); ++k) {
+      const Waypoint& w = t.waypoints[k];
+      int fingers = 0;
+      for (const PlanContact& c : w.contacts) {
+        fingers += c.with != "ground";
+        if (c.with == "finger1") f1_held = f1_held || w.object_pose.z() < std::atan2(kW, kH);
+        if (c.with == "finger2") f2_held = f2_held || w.object_pose.z() > std::atan2(kW, kH);
+      }
+      if (fingers == 2) CHECK(std::abs(w.object_pose.z() - t.waypoints[k - 1].object_pose.z()) <= 1e-6);
+    }
+    CHECK(f1_held);
+    CHECK(f2_held);
+    CheckTraceDensity(t, options, g.delta);
+  }
   SECTION("a swing about finger 1 goes on from the standoff when it turns the same way") {
     // Finger 1 now the higher one (y2 + 14.3 mm on the right face, finger 2 at y1 on the
     // left): finger 2 stands off turning CW about finger 1 (CCW would take it into the

@@ -157,6 +157,43 @@ TEST_CASE("the lift is guarded too: finger 2 above the object turns on until it 
   CHECK(guarded.sim_time > defaults.settle_time + plan.waypoints.back().t + defaults.hold_time);
 }
 
+TEST_CASE("a place lets go away from the faces the fingers end on, not their last contacts'", "[simulation]") {
+  // ompl:KPIECE1's place of the 25 ml container on MDF (seed 1) swings finger 1 about
+  // finger 2 from the left face over the top to the right one, where it stands off
+  // through the last tip and comes back onto the face only as the place ends. Backed
+  // off along its last listed contact's normal (the left face's), it would push the
+  // container 9.6 mm along the ground after the release.
+  OmplPlannerOptions options;
+  options.planner = "KPIECE1";
+  options.seed = 1;
+  options.time_limit = 20.0;
+  const Plan plan = PlanOmpl(test::BundledProblem("beverage_container_25ml", 0.059, "mdf", "place"), options);
+  REQUIRE(plan.status == "solved");
+  const Waypoint& end = plan.waypoints.back();
+  const Vec2* last_normal = nullptr;
+  for (const Waypoint& w : plan.waypoints) {
+    for (const PlanContact& c : w.contacts) {
+      if (c.with == "finger1") last_normal = &c.normal;
+    }
+  }
+  REQUIRE(last_normal != nullptr);
+  // Finger 1 ends on the right face (outward normal +x at the rest pose, the taper
+  // tilting it 2.7 degrees down); its last listed contact faces the other way.
+  const Polygon polygon(plan.polygon);
+  const Vec2 f1_B = Rotate(-end.object_pose.z(), Vec2(end.fingers[0] - end.object_pose.head<2>()));
+  REQUIRE(polygon.BoundaryDistance(f1_B) < 1e-6);
+  REQUIRE(f1_B.x() > 0.025);
+  REQUIRE(last_normal->x() > 0.9);  // inward +x: the left face
+  std::vector<SimulationSample> trace;
+  RequireSuccess(SimulatePlan(plan, {}, {}, &trace));
+  // Both fingers end farther from the container than where the plan left them.
+  const SimulationSample& last = trace.back();
+  for (int f = 0; f < 2; ++f) {
+    const Vec2 p_B = Rotate(-last.pose.z(), Vec2(last.fingers[f] - last.pose.head<2>()));
+    CHECK(polygon.BoundaryDistance(p_B) > plan.finger_radius + 0.005);
+  }
+}
+
 TEST_CASE("slip is sliding at the contacts, not the object turning with a compliant gripper",
           "[simulation]") {
   // The steel bar's lift holds it across its 25.4 mm width, fingers 3.6 mm apart
