@@ -28,6 +28,18 @@ void RequireSuccess(const SimulationResult& r) {
   CHECK(r.failure_time == -1.0);
 }
 
+// A verified plan of a bundled object by an OMPL planner, seed 1.
+Plan OmplPlan(const std::string& planner, const std::string& object, double delta, const std::string& surface,
+              const std::string& task = "pick") {
+  OmplPlannerOptions options;
+  options.planner = planner;
+  options.seed = 1;
+  options.time_limit = 20.0;  // generous: the search stops at its first plan
+  Plan plan = PlanOmpl(test::BundledProblem(object, delta, surface, task), options);
+  REQUIRE(plan.status == "solved");
+  return plan;
+}
+
 TEST_CASE("noise-free verified picks and places of bundled objects succeed", "[simulation]") {
   struct Case {
     const char* object;
@@ -125,12 +137,7 @@ TEST_CASE("the lift is guarded too: finger 2 above the object turns on until it 
   // 0.9 mm in the tip and finger 2 comes off its face: lifted blind, the container
   // slips out of the grasp (finger 2 runs 3 mm along the taper); guarded, the lift
   // waits while finger 2 turns on until it presses.
-  OmplPlannerOptions options;
-  options.planner = "RRT";
-  options.seed = 1;
-  options.time_limit = 20.0;
-  const Plan plan = PlanOmpl(test::BundledProblem("beverage_container", 0.059, "mdf"), options);
-  REQUIRE(plan.status == "solved");
+  const Plan plan = OmplPlan("RRT", "beverage_container", 0.059, "mdf");
   // No regrasp between the tip and the lift: only the lift's guard can act there.
   std::size_t lift = 0;
   while (plan.steps[lift].kind != "lift") ++lift;
@@ -163,12 +170,7 @@ TEST_CASE("a place lets go away from the faces the fingers end on, not their las
   // through the last tip and comes back onto the face only as the place ends. Backed
   // off along its last listed contact's normal (the left face's), it would push the
   // container 9.6 mm along the ground after the release.
-  OmplPlannerOptions options;
-  options.planner = "KPIECE1";
-  options.seed = 1;
-  options.time_limit = 20.0;
-  const Plan plan = PlanOmpl(test::BundledProblem("beverage_container_25ml", 0.059, "mdf", "place"), options);
-  REQUIRE(plan.status == "solved");
+  const Plan plan = OmplPlan("KPIECE1", "beverage_container_25ml", 0.059, "mdf", "place");
   const Waypoint& end = plan.waypoints.back();
   const Vec2* last_normal = nullptr;
   for (const Waypoint& w : plan.waypoints) {
