@@ -40,6 +40,20 @@ Plan OmplPlan(const std::string& planner, const std::string& object, double delt
   return plan;
 }
 
+// Without the force guards (landing_max_turn 0) the plan's object slips out of the
+// grasp; with them it is picked, and the plan's wait shows in the simulated time.
+void RequireGuardNeeded(const Plan& plan) {
+  SimulationSettings unguarded;
+  unguarded.landing_max_turn = 0.0;
+  const SimulationResult blind = SimulatePlan(plan, unguarded);
+  CHECK_FALSE(blind.success);
+  CHECK(blind.reason == FailureReason::kSlippedOutOfGrasp);
+  const SimulationResult guarded = SimulatePlan(plan);
+  RequireSuccess(guarded);
+  const SimulationSettings defaults;
+  CHECK(guarded.sim_time > defaults.settle_time + plan.waypoints.back().t + defaults.hold_time);
+}
+
 TEST_CASE("noise-free verified picks and places of bundled objects succeed", "[simulation]") {
   struct Case {
     const char* object;
@@ -118,17 +132,7 @@ TEST_CASE("a regrasp lands finger 2 by a force guard: off by the pivot's slide, 
   // so finger 2's planned landing point is off the container: landed there, the lift
   // starts on finger 1 alone and the container falls onto it. Guarded (the paper's
   // C0), the plan waits while finger 2 turns on until it presses.
-  const Plan plan = BundledPlan("beverage_container", 0.059, "mdf");
-  SimulationSettings unguarded;
-  unguarded.landing_max_turn = 0.0;
-  const SimulationResult blind = SimulatePlan(plan, unguarded);
-  CHECK_FALSE(blind.success);
-  CHECK(blind.reason == FailureReason::kSlippedOutOfGrasp);
-  const SimulationResult guarded = SimulatePlan(plan);
-  RequireSuccess(guarded);
-  // The wait shows in the simulated time: longer than the unguarded plan's would be.
-  SimulationSettings rubber_like;
-  CHECK(guarded.sim_time > rubber_like.settle_time + plan.waypoints.back().t + rubber_like.hold_time);
+  RequireGuardNeeded(BundledPlan("beverage_container", 0.059, "mdf"));
 }
 
 TEST_CASE("the lift is guarded too: finger 2 above the object turns on until it presses", "[simulation][landing]") {
@@ -153,15 +157,7 @@ TEST_CASE("the lift is guarded too: finger 2 above the object turns on until it 
   }
   REQUIRE(upper != nullptr);
   CHECK(upper->with == "finger2");
-  SimulationSettings unguarded;
-  unguarded.landing_max_turn = 0.0;
-  const SimulationResult blind = SimulatePlan(plan, unguarded);
-  CHECK_FALSE(blind.success);
-  CHECK(blind.reason == FailureReason::kSlippedOutOfGrasp);
-  const SimulationResult guarded = SimulatePlan(plan);
-  RequireSuccess(guarded);
-  const SimulationSettings defaults;
-  CHECK(guarded.sim_time > defaults.settle_time + plan.waypoints.back().t + defaults.hold_time);
+  RequireGuardNeeded(plan);
 }
 
 TEST_CASE("a place lets go away from the faces the fingers end on, not their last contacts'", "[simulation]") {
