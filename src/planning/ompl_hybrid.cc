@@ -21,6 +21,7 @@
 #include "planning/number_text.h"
 
 #include <algorithm>
+#include <optional>
 #include <chrono>
 #include <cmath>
 #include <atomic>
@@ -393,27 +394,50 @@ Plan HybridSetup::BlankPlan(const std::string& planner, std::uint64_t seed) cons
 std::string HybridSetup::ToPlan(const oc::PathControl& path, bool simplify, Plan* plan, OmplPlanInfo* info) const {
   const Model& model = *model_;
   const double step = setup_->getSpaceInformation()->getPropagationStepSize();
-  std::vector<Control> ops;
+  // The path's operations, each path segment's first with the path's own state there.
+  // PDST takes two states within float epsilon of each other for one
+  // (findDurationAndAncestor), so its path may join motions at states a few nm apart
+  // that the operations from the start do not reproduce; a regrasp then lands from one
+  // and fails from the other by rounding. Where an operation fails from the replayed
+  // state and the path's own state there is within kJoin of it, the replay goes on
+  // from the path's state (the result is checked like any other, and verified).
+  struct Op {
+    Control control;
+    std::optional<State> anchor;
+  };
+  constexpr double kJoin = 1e-7;
+  const auto near = [&](const State& a, const State& b) {
+    return a.grasp == b.grasp && a.pivot == b.pivot && std::abs(a.theta - b.theta) <= kJoin &&
+           std::abs(a.x - b.x) <= kJoin && std::abs(a.u - b.u) <= kJoin;
+  };
+  std::vector<Op> ops;
   for (std::size_t i = 0; i < path.getControlCount(); ++i) {
     const long steps = std::lround(path.getControlDuration(i) / step);
-    for (long k = 0; k < steps; ++k) ops.push_back(ModelControl(path.getControl(i)));
+    for (long k = 0; k < steps; ++k) {
+      ops.push_back(Op{ModelControl(path.getControl(i)), std::nullopt});
+      if (k == 0) ops.back().anchor = ModelState(path.getState(i));
+    }
   }
   const State start = ModelState(path.getState(0));
-  // Replays operations from the start; true when every state is valid and the
-  // last one lifted.
-  // `end`, when given, gets the last state.
-  auto replay_to = [&](const std::vector<Control>& list, hybrid::Trace* trace, State* end) {
+  // Replays operations from the start; true when every state is valid. `end`, when
+  // given, gets the last state.
+  auto replay_to = [&](const std::vector<Op>& list, hybrid::Trace* trace, State* end) {
     State s = start;
     // A grasped start (an antipodal grasp offered to the search) begins with its approach.
     if (start.grasp != hybrid::kNoGrasp && !model.RecordApproach(start, trace)) return false;
-    for (const Control& c : list) {
-      s = model.Apply(s, c, trace);
-      if (!model.IsValid(s)) return false;
+    for (const Op& op : list) {
+      // Tried without the trace first, so that a failed attempt records nothing.
+      State next = model.Apply(s, op.control);
+      const bool rejoin = !model.IsValid(next) && op.anchor && near(s, *op.anchor);
+      if (rejoin) next = model.Apply(*op.anchor, op.control);
+      if (!model.IsValid(next)) return false;
+      if (trace) model.Apply(rejoin ? *op.anchor : s, op.control, trace);
+      s = next;
     }
     if (end) *end = s;
     return true;
   };
-  auto replay = [&](const std::vector<Control>& list, hybrid::Trace* trace) {
+  auto replay = [&](const std::vector<Op>& list, hybrid::Trace* trace) {
     State end;
     return replay_to(list, trace, &end) && model.IsLifted(end);
   };
@@ -428,7 +452,7 @@ std::string HybridSetup::ToPlan(const oc::PathControl& path, bool simplify, Plan
       changed = false;
       for (std::size_t run = std::min(kLongestRun, ops.size()); run >= 1; --run) {
         for (std::size_t i = 0; i + run <= ops.size();) {
-          std::vector<Control> shorter = ops;
+          std::vector<Op> shorter = ops;
           shorter.erase(shorter.begin() + static_cast<long>(i), shorter.begin() + static_cast<long>(i + run));
           if (replay(shorter, nullptr)) {
             ops = std::move(shorter);
@@ -448,18 +472,18 @@ std::string HybridSetup::ToPlan(const oc::PathControl& path, bool simplify, Plan
   // ends where such a lift first becomes possible.
   const double half_cone = 0.5 * model.options().lift_cone_fraction;
   State before_lift;
-  std::vector<Control> head(ops.begin(), ops.empty() ? ops.end() : ops.end() - 1);
-  if (!ops.empty() && ops.back().action == Action::kLift && replay_to(head, nullptr, &before_lift) &&
+  std::vector<Op> head(ops.begin(), ops.empty() ? ops.end() : ops.end() - 1);
+  if (!ops.empty() && ops.back().control.action == Action::kLift && replay_to(head, nullptr, &before_lift) &&
       !model.LiftHolds(before_lift, half_cone)) {
     double last_tip = 1.0;
-    for (const Control& c : head) {
-      if (c.action == Action::kTip) last_tip = c.a > 0 ? 1.0 : -1.0;
+    for (const Op& op : head) {
+      if (op.control.action == Action::kTip) last_tip = op.control.a > 0 ? 1.0 : -1.0;
     }
     bool deepened = false;
     for (int tips = 1; tips <= 3 && !deepened; ++tips) {
       for (const double dir : {last_tip, -last_tip}) {
-        std::vector<Control> deeper = head;
-        deeper.insert(deeper.end(), static_cast<std::size_t>(tips), Control{Action::kTip, dir, 0.0});
+        std::vector<Op> deeper = head;
+        deeper.insert(deeper.end(), static_cast<std::size_t>(tips), Op{Control{Action::kTip, dir, 0.0}, std::nullopt});
         State end;
         if (!replay_to(deeper, nullptr, &end) || !model.LiftHolds(end, half_cone)) continue;
         deeper.push_back(ops.back());

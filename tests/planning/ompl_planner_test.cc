@@ -8,6 +8,7 @@
 
 #include "planning/planner_test_util.h"
 #include "tippick/errors.h"
+#include "tippick/io/object_file.h"
 #include "tippick/io/plan_file.h"
 #include "tippick/planning/collision.h"
 #include "tippick/planning/verify.h"
@@ -125,6 +126,21 @@ TEST_CASE("OMPL: while the box tips, the finger it does not need stands off its 
     }
     CHECK(off > 0);
   }
+}
+
+TEST_CASE("OMPL: a PDST path joined at near-equal states is still written as a verified plan", "[ompl]") {
+  // PDST takes states within float epsilon of each other for one, so its path for the
+  // wool spool (seed 1) joins motions at states 2 nm apart in finger 1's arc length;
+  // replayed from the start, a regrasp about finger 2 then fails by rounding. The plan
+  // goes on from the path's own state there (and was an internal error before).
+  const SurfaceTable surfaces = BundledSurfaces();
+  const ObjectModel spool = ReadObjectFile(std::string(TIPPICK_SOURCE_DATA_DIR) + "/objects/wool_spool.yaml", surfaces);
+  PlanningProblem problem(spool, GripperSpec{0.056, 0.004});
+  problem.mu_ground = surfaces.at("rubber");
+  problem.mu_finger = spool.mu_finger.value_or(0.5);
+  problem.rest_edge = spool.rest_edge.value_or(-1);
+  const Plan plan = PlanOmpl(problem, Options("PDST", 1));
+  CheckSolvedPlan(plan, problem);
 }
 
 TEST_CASE("OMPL: the same seed gives the same plan, also twice in one process", "[ompl]") {
