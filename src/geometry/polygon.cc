@@ -142,21 +142,34 @@ double Polygon::BoundaryDistance(const Vec2& p) const {
   return best;
 }
 
-Vec2 Polygon::ClosestBoundaryPoint(const Vec2& p) const {
-  Vec2 best = vertex(0);
+namespace {
+
+// The point of edge i of `polygon` nearest p.
+Vec2 NearestOnEdge(const Polygon& polygon, int i, const Vec2& p) {
+  const Vec2 a = polygon.vertex(i), d = polygon.vertex(i + 1) - a;
+  const double len2 = d.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+  return a + t * d;
+}
+
+}  // namespace
+
+int Polygon::ClosestEdge(const Vec2& p) const {
+  int best = -1;
   double best_d = std::numeric_limits<double>::infinity();
   for (int i = 0; i < size(); ++i) {
-    const Vec2 a = vertex(i), d = vertex(i + 1) - a;
-    const double len2 = d.squaredNorm();
-    const double t = len2 > 0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-    const Vec2 q = a + t * d;
-    const double dist = (p - q).norm();
+    const double dist = (p - NearestOnEdge(*this, i, p)).norm();
     if (dist < best_d) {
       best_d = dist;
-      best = q;
+      best = i;
     }
   }
   return best;
+}
+
+Vec2 Polygon::ClosestBoundaryPoint(const Vec2& p) const {
+  const int edge = ClosestEdge(p);
+  return edge < 0 ? vertex(0) : NearestOnEdge(*this, edge, p);
 }
 
 bool Polygon::BoundaryFartherThan(const Vec2& p, double distance) const {

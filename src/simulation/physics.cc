@@ -370,21 +370,7 @@ SimulationResult SimulatePlan(const Plan& plan, const SimulationSettings& settin
     for (std::size_t f = 0; f < 2; ++f) {
       const Vec2 p_B = Rotate(-end.object_pose.z(), Vec2(end.fingers[f] - end.object_pose.head<2>()));
       const Vec2 d = p_B - polygon.ClosestBoundaryPoint(p_B);
-      Vec2 out_B = d.norm() > 0 ? Vec2(d.normalized()) : Vec2::Zero();
-      if (d.norm() <= 1e-5) {  // on a face: that face's outward normal
-        int face = 0;
-        double nearest = INFINITY;
-        for (int e = 0; e < polygon.size(); ++e) {
-          const Vec2 a = polygon.vertex(e), along = polygon.vertex(e + 1) - a;
-          const double t = std::clamp((p_B - a).dot(along) / along.squaredNorm(), 0.0, 1.0);
-          const double gap = (a + t * along - p_B).norm();
-          if (gap < nearest) {
-            nearest = gap;
-            face = e;
-          }
-        }
-        out_B = -polygon.InwardNormal(face);
-      }
+      const Vec2 out_B = d.norm() > 1e-5 ? Vec2(d.normalized()) : Vec2(-polygon.InwardNormal(polygon.ClosestEdge(p_B)));
       away[f] = 0.010 * Rotate(end.object_pose.z(), out_B);
     }
   }

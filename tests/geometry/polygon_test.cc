@@ -73,6 +73,28 @@ TEST_CASE("L-shape: area, centroid and hull by decomposition", "[polygon]") {
   CHECK(l.Diameter() == Approx(std::sqrt(8.0)));
 }
 
+TEST_CASE("the closest edge and boundary point of the L-shape, by hand", "[polygon]") {
+  // Edges: 0 (0,0)-(2,0), 1 (2,0)-(2,1), 2 (2,1)-(1,1), 3 (1,1)-(1,2), 4 (1,2)-(0,2),
+  // 5 (0,2)-(0,0).
+  const Polygon l({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}});
+  struct Case {
+    Vec2 p;
+    int edge;
+    Vec2 nearest;
+  };
+  for (const Case& c : {Case{{1.5, -0.3}, 0, {1.5, 0}}, Case{{2.4, 0.5}, 1, {2, 0.5}}, Case{{1.6, 1.2}, 2, {1.6, 1}},
+                        Case{{1.3, 1.6}, 3, {1, 1.6}}, Case{{0.5, 1.9}, 4, {0.5, 2}}, Case{{0.1, 0.7}, 5, {0, 0.7}},
+                        Case{{1.5, 1.5}, 2, {1.5, 1}},     // in the notch, 0.5 from edges 2 and 3: the first
+                        Case{{-1, -1}, 0, {0, 0}}}) {      // beyond the corner: edge 0's end (edge 5 ties)
+    INFO("p (" << c.p.x() << ", " << c.p.y() << ")");
+    CHECK(l.ClosestEdge(c.p) == c.edge);
+    CHECK((l.ClosestBoundaryPoint(c.p) - c.nearest).norm() < 1e-12);
+    CHECK(l.BoundaryDistance(c.p) == Approx((c.p - c.nearest).norm()));
+  }
+  CHECK(l.ClosestEdge(Vec2(std::nan(""), 0.0)) == -1);
+  CHECK(l.ClosestBoundaryPoint(Vec2(std::nan(""), 0.0)) == l.vertex(0));
+}
+
 TEST_CASE("resting edges of an oblique triangle, by hand", "[polygon]") {
   // CoM (4/3, 1/3); its foot falls beyond vertex 1 on edge 0, inside edges 1 and 2.
   const Polygon t({{0, 0}, {1, 0}, {3, 1}});

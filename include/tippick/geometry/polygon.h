@@ -43,6 +43,9 @@ class Polygon {
   double BoundaryDistance(const Vec2& p) const;
   /// The boundary point nearest p (the first edge's, on a tie).
   Vec2 ClosestBoundaryPoint(const Vec2& p) const;
+  /// The edge that point lies on (the first, on a tie); -1 when no distance is finite
+  /// (p not a number).
+  int ClosestEdge(const Vec2& p) const;
   /// Same as BoundaryDistance(p) > distance, but stops at the first edge within
   /// distance and skips edges whose bounding box is provably farther.
   bool BoundaryFartherThan(const Vec2& p, double distance) const;
