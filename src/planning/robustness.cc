@@ -20,14 +20,12 @@ void SplitContacts(const Waypoint& w, std::vector<Contact>* ground, std::vector<
 // Do the ground contacts, their friction scaled by k, and one of the fingers hold?
 bool HoldsOnOneFinger(const std::vector<Contact>& ground, const std::vector<Contact>& fingers, double k,
                       double mass, const Vec2& com_W, double gravity) {
+  std::vector<Contact> contacts = ground;
+  for (Contact& g : contacts) g.mu *= k;
   for (const Contact& finger : fingers) {
-    std::vector<Contact> contacts;
-    for (Contact g : ground) {
-      g.mu *= k;
-      contacts.push_back(g);
-    }
     contacts.push_back(finger);
     if (CheckEquilibrium(contacts, mass, com_W, gravity).margin >= -quasistatic::kMarginTol) return true;
+    contacts.pop_back();
   }
   return false;
 }
