@@ -105,14 +105,19 @@ void AddFinger2Turn(const Plan& plan, std::size_t from, double turn, std::vector
 }
 
 // For a point finger outside the object but within 1 mm of it, the unit direction
-// from the nearest boundary point to it; nothing otherwise.
+// from the nearest boundary point to it; for one on the boundary (a place's fingers
+// where the last regrasp leaves them, touching without force), the outward normal of
+// the face it is on; nothing otherwise.
 std::optional<Vec2> JustOff(const Polygon& polygon, const Waypoint& w, const Vec2& p_W) {
   const Vec2 p_B = Rotate(-w.object_pose.z(), Vec2(p_W - w.object_pose.head<2>()));
-  if (polygon.ContainsStrictly(p_B, 0.0)) return std::nullopt;
+  if (polygon.ContainsStrictly(p_B, 1e-7)) return std::nullopt;
   const Vec2 d = p_B - polygon.ClosestBoundaryPoint(p_B);
   const double gap = d.norm();
-  if (!(gap > 1e-7 && gap < 1e-3)) return std::nullopt;
-  return Rotate(w.object_pose.z(), Vec2(d / gap));
+  if (!(gap < 1e-3)) return std::nullopt;
+  if (gap > 1e-7) return Rotate(w.object_pose.z(), Vec2(d / gap));
+  const int edge = polygon.ClosestEdge(p_B);
+  if (edge < 0) return std::nullopt;
+  return Rotate(w.object_pose.z(), Vec2(-polygon.InwardNormal(edge)));
 }
 
 // Finger centres along the plan: each finger's surface on its contact point, or the

@@ -192,6 +192,44 @@ TEST_CASE("a place lets go away from the faces the fingers end on, not their las
   }
 }
 
+TEST_CASE("a finger the plan leaves on a face without force touches it in the replay, not 2 radii inside",
+          "[simulation]") {
+  // ompl:PDST's place of the chip carton on MDF (seed 1) ends with a regrasp that
+  // swings finger 2 from the carton's right face (world frame, the carton upside
+  // down) about 280 degrees round to its left face, where the release step starts
+  // with finger 2 on the face and no contact listed. Displaced as on its last listed
+  // contact (the right face's), the finger's surface would land 2 radii inside the
+  // left face and push the carton 10 mm along the ground.
+  const Plan plan = OmplPlan("PDST", "potato_chip_carton", 0.0605, "mdf", "place");
+  const Waypoint& end = plan.waypoints.back();
+  const Polygon polygon(plan.polygon);
+  const auto body = [](const Waypoint& w, const Vec2& p_W) {
+    return Vec2(Rotate(-w.object_pose.z(), Vec2(p_W - w.object_pose.head<2>())));
+  };
+  REQUIRE(polygon.BoundaryDistance(body(end, end.fingers[1])) < 1e-7);
+  const Waypoint* last_contact = nullptr;
+  for (const Waypoint& w : plan.waypoints) {
+    for (const PlanContact& c : w.contacts) {
+      if (c.with == "finger2") last_contact = &w;
+    }
+  }
+  REQUIRE(last_contact != nullptr);
+  REQUIRE(last_contact != &end);
+  // The two faces are the carton's opposite sides: body x of opposite signs.
+  REQUIRE(body(*last_contact, last_contact->fingers[1]).x() * body(end, end.fingers[1]).x() < 0);
+  std::vector<SimulationSample> trace;
+  RequireSuccess(SimulatePlan(plan, {}, {}, &trace));
+  // At the plan's last waypoint (before the fingers back off) finger 2's centre is a
+  // radius off the left face, to the contacts' softness.
+  const SimulationSettings defaults;
+  const double t_end = defaults.settle_time + end.t;
+  const auto at_end = std::find_if(trace.begin(), trace.end(), [&](const SimulationSample& s) { return s.t >= t_end; });
+  REQUIRE(at_end != trace.end());
+  const Vec2 f2_B = Rotate(-at_end->pose.z(), Vec2(at_end->fingers[1] - at_end->pose.head<2>()));
+  CHECK_FALSE(polygon.ContainsStrictly(f2_B, 0.0));
+  CHECK(polygon.BoundaryDistance(f2_B) == Approx(plan.finger_radius).margin(2e-4));
+}
+
 TEST_CASE("slip is sliding at the contacts, not the object turning with a compliant gripper",
           "[simulation]") {
   // The steel bar's lift holds it across its 25.4 mm width, fingers 3.6 mm apart
