@@ -145,6 +145,12 @@ std::string BuildMjcf(const SceneSpec& spec, const SimulationSettings& settings,
     if (mocap)
       x << "      <joint name=\"finger" << i << "_out\" type=\"slide\" axis=\"0 1 0\" limited=\"false\"/>\n";
     x << "      <joint name=\"finger" << i << "_y\" type=\"slide\" axis=\"0 0 1\" limited=\"false\" damping=\"" << damping << "\"/>\n";
+    if (settings.finger_drive == FingerDrive::kCompliant && settings.fingers_turn)
+      // Turned with the gripper by PhysicsScene::Step, which sets its velocity each step:
+      // the rotor inertia makes the contacts' torque change it by a few 1e-5 rad/s per
+      // step, from which Step reads that torque.
+      x << "      <joint name=\"finger" << i << "_turn\" type=\"hinge\" axis=\"0 -1 0\" limited=\"false\" armature=\""
+        << Num(sim::kFingerTurnArmature) << "\"/>\n";
     x << "      <inertial pos=\"0 0 0\" mass=\"" << Num(mf) << "\" diaginertia=\""
       << Vec3Text(finger_inertia, mf * r * r / 2, finger_inertia) << "\"/>\n";
     x << "      <geom name=\"finger" << i << "\" type=\"capsule\" fromto=\""

@@ -12,6 +12,10 @@ namespace tippick::sim {
 /// Names the generated model uses, so the scene can look its parts up.
 inline constexpr const char* kObjectBody = "object";
 inline constexpr const char* kGroundGeom = "ground";
+/// Rotor inertia of the fingers' turn joints (kg m^2), FingerDrive::kCompliant with
+/// SimulationSettings::fingers_turn: a contact torque of 0.1 N m changes their
+/// turn rate by 5e-5 rad/s in a 0.5 ms step, so they follow the gripper as set.
+inline constexpr double kFingerTurnArmature = 1.0;
 
 /// Convex pieces of a simple CCW polygon, made of its own vertices: the polygon itself
 /// when convex, else CGAL's optimal partition (fewest pieces) up to 40 vertices and its

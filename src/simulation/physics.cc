@@ -104,10 +104,10 @@ void AddFinger2Turn(const Plan& plan, std::size_t from, double turn, std::vector
     turns[j] += land == n ? turn : turn * double(land - j) / double(land - k + 1);
 }
 
-// For a point finger outside the object but within 1 mm of it, the unit direction
-// from the nearest boundary point to it; for one on the boundary (a place's fingers
-// where the last regrasp leaves them, touching without force), the outward normal of
-// the face it is on; nothing otherwise.
+// For a point finger outside the object but within 1 mm of it (a tip's idle finger
+// standing off), the unit direction from the nearest boundary point to it; for one on
+// the boundary (a place's finger where the last regrasp leaves it, touching without
+// force), the outward normal of the face it is on; nothing otherwise.
 std::optional<Vec2> JustOff(const Polygon& polygon, const Waypoint& w, const Vec2& p_W) {
   const Vec2 p_B = Rotate(-w.object_pose.z(), Vec2(p_W - w.object_pose.head<2>()));
   if (polygon.ContainsStrictly(p_B, 1e-7)) return std::nullopt;
@@ -139,9 +139,15 @@ std::vector<std::array<Vec2, 2>> FingerCentres(const Plan& plan, const Vec2& off
     std::vector<std::optional<Vec2>> shift(n);
     for (std::size_t k = 0; k < n; ++k) {
       const Waypoint& w = plan.waypoints[k];
+      const auto step = static_cast<std::size_t>(w.step);
+      // A regrasp's swing passes faces and corners on its way: it blends from the
+      // contact it leaves to the one it lands on (near a corner it lands by, a
+      // displacement off that corner would swing the finger's surface through it).
+      const bool swing = step < plan.steps.size() && plan.steps[step].kind == "regrasp";
       if (const PlanContact* c = FindContact(w, name)) {
         shift[k] = -(plan.finger_radius + clearance) * Rotate(rotation[k], c->normal.normalized());
-      } else if (const std::optional<Vec2> away = JustOff(polygon, w, w.fingers[static_cast<std::size_t>(i)])) {
+      } else if (const std::optional<Vec2> away =
+                     swing ? std::nullopt : JustOff(polygon, w, w.fingers[static_cast<std::size_t>(i)])) {
         // A finger standing just off the object (a tip's idle finger): its surface
         // keeps that gap, as the plan's point finger does.
         shift[k] = (plan.finger_radius + clearance) * *away;
@@ -343,23 +349,6 @@ SimulationResult SimulatePlan(const Plan& plan, const SimulationSettings& settin
     if (!FindContact(w, "finger2") || FindContact(before, "finger2")) continue;
     const double swing = Cross(before.fingers[1] - before.fingers[0], w.fingers[1] - w.fingers[0]);
     landings.push_back(Landing{k, swing >= 0 ? 1.0 : -1.0});
-  }
-  // The lift is guarded likewise where finger 2 is the upper finger (the one whose
-  // push the lift needs; motor 2 turns it about finger 1): at the last waypoint on the
-  // ground it turns on into its face until it presses. A lift that follows a regrasp
-  // has its landing guarded already; one that follows a tip may start with finger 2
-  // off its planned point when the pivot has slid.
-  for (std::size_t k = 1; k < plan.waypoints.size() && !place; ++k) {
-    const auto s_k = static_cast<std::size_t>(plan.waypoints[k].step);
-    if (s_k >= plan.steps.size() || plan.steps[s_k].kind != "lift") continue;
-    const Waypoint& ground = plan.waypoints[k - 1];
-    const PlanContact* c1 = FindContact(ground, "finger1");
-    const PlanContact* c2 = FindContact(ground, "finger2");
-    if (c1 && c2 && c2->normal.y() < c1->normal.y() && (landings.empty() || landings.back().waypoint < k - 1)) {
-      const double into = Cross(ground.fingers[1] - ground.fingers[0], c2->normal);  // > 0: CCW presses
-      landings.push_back(Landing{k - 1, into >= 0 ? 1.0 : -1.0});
-    }
-    break;
   }
   std::size_t landing = 0;  // the next landing to guard
   double guard_turn = 0.0;  // finger 2's turn at it so far

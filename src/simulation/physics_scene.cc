@@ -74,6 +74,9 @@ struct PhysicsScene::Impl {
   std::array<int, 2> finger_geom{-1, -1};
   std::array<int, 2> finger_dof_x{-1, -1};  // plane x; plane y follows in the servo model
   std::array<int, 2> finger_dof_y{-1, -1};
+  std::array<int, 2> finger_dof_turn{-1, -1};  // SimulationSettings::fingers_turn
+  double turn_rate = 0;       // rad/s: the gripper's turn rate the fingers were given this step
+  double finger_torque = 0;   // N m: the contacts' torque on both fingers about their centres, last step
   std::array<int, 2> mocap{-1, -1};
   std::array<int, 2> actuator{-1, -1};  // x; y is the next one
   bool kinematic = false;
@@ -173,6 +176,8 @@ PhysicsScene::PhysicsScene(const SceneSpec& spec, const SimulationSettings& sett
     s.finger_geom[i] = Id(s.m, mjOBJ_GEOM, name);
     s.finger_dof_x[i] = s.m->jnt_dofadr[Id(s.m, mjOBJ_JOINT, name + "_x")];
     s.finger_dof_y[i] = s.m->jnt_dofadr[Id(s.m, mjOBJ_JOINT, name + "_y")];
+    if (s.compliant && settings.fingers_turn)
+      s.finger_dof_turn[i] = s.m->jnt_dofadr[Id(s.m, mjOBJ_JOINT, name + "_turn")];
     s.finger_start[i] = spec.fingers[i];
     s.target[i] = spec.fingers[i];
     if (s.kinematic || s.compliant) continue;
@@ -227,15 +232,15 @@ void PhysicsScene::Step() {
   // acts on the velocity error, so a finger moving with its path has no lag), plus an
   // optional spring on the two fingers' relative displacement.
   std::array<Vec2, 2> error{Vec2::Zero(), Vec2::Zero()}, rate{Vec2::Zero(), Vec2::Zero()};
-  std::array<Vec2, 2> position{Vec2::Zero(), Vec2::Zero()};
+  std::array<Vec2, 2> position{Vec2::Zero(), Vec2::Zero()}, velocity{Vec2::Zero(), Vec2::Zero()};
   if (s.compliant) {
     for (int i = 0; i < s.nfingers; ++i) {
       const Vec2 q(s.d->qpos[s.m->jnt_qposadr[s.m->dof_jntid[s.finger_dof_x[i]]]],
                    s.d->qpos[s.m->jnt_qposadr[s.m->dof_jntid[s.finger_dof_y[i]]]]);
-      const Vec2 v(s.d->qvel[s.finger_dof_x[i]], s.d->qvel[s.finger_dof_y[i]]);
+      velocity[i] = Vec2(s.d->qvel[s.finger_dof_x[i]], s.d->qvel[s.finger_dof_y[i]]);
       position[i] = s.finger_start[i] + q;
       error[i] = s.target[i] - position[i];
-      rate[i] = s.target_velocity[i] - v;
+      rate[i] = s.target_velocity[i] - velocity[i];
     }
     // The spacing spring measures the change of distance along the line between the two
     // targets and pushes along the line between the fingers as they are: the gripper's
@@ -264,6 +269,24 @@ void PhysicsScene::Step() {
       s.d->qfrc_applied[s.finger_dof_x[i]] += f.x();
       s.d->qfrc_applied[s.finger_dof_y[i]] += f.y();
     }
+    // Fingers fixed to the gripper turn with it: a tip then rolls each contact instead
+    // of dragging the finger's surface across the face by its radius times the turn.
+    // The contacts' torque about the finger centres (last step's) goes to the gripper
+    // as a couple across the fingers' line, which the mount resists as any other turn.
+    if (s.finger_dof_turn[0] >= 0) {
+      const Vec2 line = s.nfingers == 2 ? Vec2(position[1] - position[0]) : Vec2::Zero();
+      const double d2 = line.squaredNorm();
+      s.turn_rate = d2 > 1e-18 ? Cross(line, Vec2(velocity[1] - velocity[0])) / d2 : 0.0;
+      for (int i = 0; i < s.nfingers; ++i) s.d->qvel[s.finger_dof_turn[i]] = s.turn_rate;
+      if (d2 > 1e-18) {
+        const Vec2 across = Vec2(-line.y(), line.x()) / d2;  // n / d
+        const Vec2 f = s.finger_torque * across;
+        s.d->qfrc_applied[s.finger_dof_x[1]] += f.x();
+        s.d->qfrc_applied[s.finger_dof_y[1]] += f.y();
+        s.d->qfrc_applied[s.finger_dof_x[0]] -= f.x();
+        s.d->qfrc_applied[s.finger_dof_y[0]] -= f.y();
+      }
+    }
   }
   // The fingers' own weight is carried by the arm, not by their drive.
   for (int i = 0; i < s.nfingers; ++i) {
@@ -278,6 +301,11 @@ void PhysicsScene::Step() {
     s.d->qfrc_applied[s.finger_dof_y[i]] -= s.finger_mass * s.gravity.y();
   }
   mj_step(s.m, s.d);
+  if (s.compliant && s.finger_dof_turn[0] >= 0) {
+    s.finger_torque = 0;
+    for (int i = 0; i < s.nfingers; ++i)
+      s.finger_torque += sim::kFingerTurnArmature * (s.d->qvel[s.finger_dof_turn[i]] - s.turn_rate) / s.m->opt.timestep;
+  }
   // MuJoCo drops what does not fit and only counts a warning: that would be a wrong
   // answer, not a slow one.
   if (s.d->warning[mjWARN_CONTACTFULL].number > 0 || s.d->warning[mjWARN_CNSTRFULL].number > 0) {
@@ -336,6 +364,8 @@ ContactReport PhysicsScene::Contacts() const {
       ++report.ground_contacts;
     } else if (part > 0) {
       report.finger_force[part - 1] += w;
+      const mjtNum* centre = s.d->xpos + 3 * s.finger_body[part - 1];
+      report.finger_torque[part - 1] += Cross(Vec2(con.pos[0] - centre[0], con.pos[2] - centre[2]), w);
       report.finger_depth[part - 1] = std::max(report.finger_depth[part - 1], depth);
       ++report.finger_contacts[part - 1];
     }

@@ -217,20 +217,35 @@ TEST_CASE("an object held in a verified two-finger equilibrium grasp does not sl
     return Vec3(Vec2(Rotate(-phi, world.head<2>() - c1)).x(), Vec2(Rotate(-phi, world.head<2>() - c1)).y(),
                 world.z() - phi);
   };
+  // The finger centres in the object's frame: what the replay judges slip by.
+  auto centres_in_object = [&]() {
+    const Vec3 pose = scene.ObjectPose();
+    std::array<Vec2, 2> out;
+    for (int i = 0; i < 2; ++i)
+      out[static_cast<std::size_t>(i)] = Rotate(-pose.z(), Vec2(scene.FingerPosition(i) - pose.head<2>()));
+    return out;
+  };
+  const std::array<Vec2, 2> seated = centres_in_object();  // as the plan has them
   const Vec3 start = in_fingers(grasp.spec.object.pose);
   scene.Advance(0.5);  // the soft contacts and the mount take up the load
   const Vec3 loaded = in_fingers(scene.ObjectPose());
+  const std::array<Vec2, 2> taken_up = centres_in_object();
   const double sag = Drift(grasp.plan.polygon, scene.ObjectPose(), grasp.spec.object.pose);
   scene.Advance(5.0);
   const double settle = Drift(grasp.plan.polygon, loaded, start);
   const double creep = Drift(grasp.plan.polygon, in_fingers(scene.ObjectPose()), loaded);
-  std::printf("held grasp: the grasp sags %.3g m, the object settles %.3g m into the fingers, then "
-              "creeps %.3g m in 5 s\n", sag, settle, creep);
+  const double seat = std::max((taken_up[0] - seated[0]).norm(), (taken_up[1] - seated[1]).norm());
+  std::printf("held grasp: the grasp sags %.3g m, the object settles %.3g m (hull) into the fingers, their "
+              "centres move %.3g m on it, then it creeps %.3g m in 5 s\n", sag, settle, seat, creep);
   // This grasp holds a cantilever: the CoM 60 mm beyond fingers stacked 5 mm apart needs
   // ~40 N between them, which opens the 1e5 N/m gripper by 0.4 mm and turns the object
-  // 2.7 mm (hull vertices) into its seat; kinematic (rigid) fingers: 0.41 mm, then 1 mm
-  // of creep. The replay's slip limit is 3 mm.
-  CHECK(settle < 3e-3);
+  // 24 mrad into its seat: 3.2 mm at the far hull vertices, 125 mm off (fingers that
+  // only slide, SimulationSettings::fingers_turn false: 2.7 mm), while the finger
+  // centres move 1.5 mm on the object; kinematic (rigid) fingers: 0.41 mm, then 1 mm of
+  // creep. The replay judges slip by the finger centres on the object, against its
+  // 3 mm limit; 4 mm at the far vertices is a turn of 32 mrad.
+  CHECK(seat < SimulationSettings{}.grasp_slip_limit);
+  CHECK(settle < 4e-3);
   CHECK(creep < 2e-3);
   const ContactReport contacts = scene.Contacts();
   CHECK(contacts.finger_contacts[0] > 0);
@@ -239,11 +254,12 @@ TEST_CASE("an object held in a verified two-finger equilibrium grasp does not sl
 
 TEST_CASE("the compliant mount turns the gripper by the load's moment over its rotation stiffness",
           "[simulation][calibration]") {
-  // At rest the springs carry the contact forces, acting at the finger centres (the
-  // finger bodies only slide: the torque of a finger's friction about its own centre
-  // goes to the world). Their moment M about the fingers' midpoint turns the finger
-  // line by M / K, K = mount_rotation_stiffness, or mount_stiffness d^2 / 2 for the two
-  // finger springs alone (K = 0); the spacing spring acts along the line and adds none.
+  // At rest the springs carry the contact forces, acting at the contact points: the
+  // fingers turn with the gripper and pass it the torque of their friction about their
+  // centres (SimulationSettings::fingers_turn). The forces' moment M about the fingers'
+  // midpoint turns the finger line by M / K, K = mount_rotation_stiffness, or
+  // mount_stiffness d^2 / 2 for the two finger springs alone (K = 0); the spacing spring
+  // acts along the line and adds none.
   const HeldGrasp grasp = ContainerGrasp(1.0);
   const Vec2 f1 = grasp.spec.fingers[0], f2 = grasp.spec.fingers[1];
   const double d = (f2 - f1).norm();
@@ -264,7 +280,8 @@ TEST_CASE("the compliant mount turns the gripper by the load's moment over its r
     const Vec2 middle = 0.5 * (scene.FingerPosition(0) + scene.FingerPosition(1));
     const ContactReport contacts = scene.Contacts();
     double moment = 0;  // CCW positive
-    for (int i = 0; i < 2; ++i) moment += Cross(scene.FingerPosition(i) - middle, Vec2(-contacts.finger_force[i]));
+    for (int i = 0; i < 2; ++i)
+      moment += Cross(scene.FingerPosition(i) - middle, Vec2(-contacts.finger_force[i])) - contacts.finger_torque[i];
     // The fingers carry the whole weight.
     CHECK((contacts.finger_force[0] + contacts.finger_force[1] - Vec2(0, weight)).norm() < 0.01 * weight);
     std::printf("mount rotation stiffness %.3g N m/rad (d = %.1f mm): turned %.4g rad, M / K = %.4g rad\n",
@@ -273,6 +290,27 @@ TEST_CASE("the compliant mount turns the gripper by the load's moment over its r
     CHECK(std::abs(scene.ObjectVelocity().z()) < 1e-3);
     CHECK(turn == Approx(moment / c.expected_k).epsilon(0.01));
   }
+  // Fingers that only slide send their friction torque to the world: the gripper then
+  // turns by the moment of the forces at the finger centres alone, about 7 % less.
+  SimulationSettings sliding;
+  sliding.fingers_turn = false;
+  PhysicsScene scene(grasp.spec, sliding);
+  scene.Advance(2.0);
+  const Vec2 now = scene.FingerPosition(1) - scene.FingerPosition(0);
+  const double turn = std::atan2(Cross(f2 - f1, now), (f2 - f1).dot(now));
+  const Vec2 middle = 0.5 * (scene.FingerPosition(0) + scene.FingerPosition(1));
+  const ContactReport contacts = scene.Contacts();
+  double at_centres = 0, at_contacts = 0;
+  for (int i = 0; i < 2; ++i) {
+    at_centres += Cross(scene.FingerPosition(i) - middle, Vec2(-contacts.finger_force[i]));
+    at_contacts -= contacts.finger_torque[i];
+  }
+  at_contacts += at_centres;
+  const double k = sliding.mount_rotation_stiffness;
+  std::printf("fingers that only slide: turned %.4g rad, at the centres M / K = %.4g, at the contacts %.4g rad\n",
+              turn, at_centres / k, at_contacts / k);
+  CHECK(turn == Approx(at_centres / k).epsilon(0.01));
+  CHECK(std::abs(at_contacts - at_centres) > 0.03 * std::abs(at_centres));
 }
 
 TEST_CASE("a mount too stiff for the timestep is refused, not integrated into a blow-up",

@@ -42,16 +42,15 @@ Plan OmplPlan(const std::string& planner, const std::string& object, double delt
 
 // Without the force guards (landing_max_turn 0) the plan's object slips out of the
 // grasp; with them it is picked, and the plan's wait shows in the simulated time.
-void RequireGuardNeeded(const Plan& plan) {
-  SimulationSettings unguarded;
+void RequireGuardNeeded(const Plan& plan, const SimulationSettings& settings) {
+  SimulationSettings unguarded = settings;
   unguarded.landing_max_turn = 0.0;
   const SimulationResult blind = SimulatePlan(plan, unguarded);
   CHECK_FALSE(blind.success);
   CHECK(blind.reason == FailureReason::kSlippedOutOfGrasp);
-  const SimulationResult guarded = SimulatePlan(plan);
+  const SimulationResult guarded = SimulatePlan(plan, settings);
   RequireSuccess(guarded);
-  const SimulationSettings defaults;
-  CHECK(guarded.sim_time > defaults.settle_time + plan.waypoints.back().t + defaults.hold_time);
+  CHECK(guarded.sim_time > settings.settle_time + plan.waypoints.back().t + settings.hold_time);
 }
 
 TEST_CASE("noise-free verified picks and places of bundled objects succeed", "[simulation]") {
@@ -105,59 +104,55 @@ TEST_CASE("a cap lift needs a mount that resists turning: the finger springs alo
   CHECK(sagged.final_height < springs_alone.min_final_height);
 }
 
-TEST_CASE("cartons on a chord: both fingers on them wedge them, the idle finger standing off picks them",
+TEST_CASE("cartons on a chord: fingers that only slide drag their faces and wedge them; fingers fixed to the gripper tip them",
           "[simulation][standoff]") {
   // Parallel faces a little narrower than the fingers are apart: a rigid pair on both
-  // faces sits on a chord 5 to 7 degrees off their normal and, tipped, wedges the carton
-  // until it slides (docs/simulation.md).
+  // faces sits on a chord 5 to 7 degrees off their normal. As the carton tips, fingers
+  // that only slide (SimulationSettings::fingers_turn false) keep their orientation, so
+  // each contact drags the finger's surface across the face by its radius times the
+  // turn; the pair wedges the carton until it slides at the pivot (docs/simulation.md).
+  // Fingers that turn with the gripper roll on the faces, and the carton tips with both
+  // fingers on it or with the idle finger standing off, which slides the pivot less.
   struct Case {
     const char* object;
     double delta;
-    const char* surface;
   };
-  for (const Case c : {Case{"milk_carton", 0.0705, "rubber"}, Case{"potato_chip_carton", 0.0605, "rubber"}}) {
-    INFO(c.object << " on " << c.surface);
+  for (const Case c : {Case{"milk_carton", 0.0705}, Case{"potato_chip_carton", 0.0605}}) {
+    INFO(c.object << " on rubber");
     AnalyticPlannerOptions touching;
     touching.tip_clearance = 0.0;
-    const SimulationResult wedged = SimulatePlan(BundledPlan(c.object, c.delta, c.surface, "pick", touching));
-    CHECK_FALSE(wedged.success);
-    CHECK(wedged.reason == FailureReason::kSlidAtPivot);
-    RequireSuccess(SimulatePlan(BundledPlan(c.object, c.delta, c.surface)));
+    const Plan both_on = BundledPlan(c.object, c.delta, "rubber", "pick", touching);
+    SimulationSettings sliding;
+    sliding.fingers_turn = false;
+    const SimulationResult dragged = SimulatePlan(both_on, sliding);
+    CHECK_FALSE(dragged.success);
+    CHECK(dragged.reason == FailureReason::kSlidAtPivot);
+    const SimulationResult rolled = SimulatePlan(both_on);
+    RequireSuccess(rolled);
+    const SimulationResult standing_off = SimulatePlan(BundledPlan(c.object, c.delta, "rubber"));
+    RequireSuccess(standing_off);
+    CHECK(standing_off.max_pivot_slip < rolled.max_pivot_slip);
   }
 }
 
 TEST_CASE("a regrasp lands finger 2 by a force guard: off by the pivot's slide, it turns on until it presses",
           "[simulation][landing]") {
-  // On MDF (ground friction 0.4) the container's pivot slides 0.8 mm late in the tip,
-  // so finger 2's planned landing point is off the container: landed there, the lift
-  // starts on finger 1 alone and the container falls onto it. Guarded (the paper's
-  // C0), the plan waits while finger 2 turns on until it presses.
-  RequireGuardNeeded(BundledPlan("beverage_container", 0.059, "mdf"));
-}
-
-TEST_CASE("the lift is guarded too: finger 2 above the object turns on until it presses", "[simulation][landing]") {
-  // ompl:RRT's plan of the container on MDF (seed 1) sets its grasp by a regrasp at
-  // rest and lifts straight after the tip, finger 2 the upper finger. The pivot slides
-  // 0.9 mm in the tip and finger 2 comes off its face: lifted blind, the container
-  // slips out of the grasp (finger 2 runs 3 mm along the taper); guarded, the lift
-  // waits while finger 2 turns on until it presses.
-  const Plan plan = OmplPlan("RRT", "beverage_container", 0.059, "mdf");
-  // No regrasp between the tip and the lift: only the lift's guard can act there.
-  std::size_t lift = 0;
-  while (plan.steps[lift].kind != "lift") ++lift;
-  REQUIRE(lift >= 1);
-  CHECK(plan.steps[lift - 1].kind == "tip");
-  const PlanContact* upper = nullptr;
-  for (const Waypoint& w : plan.waypoints) {
-    if (w.step != static_cast<int>(lift)) continue;
-    for (const PlanContact& c : w.contacts) {
-      if (!upper || c.normal.y() < upper->normal.y()) upper = &c;
-    }
-    break;
-  }
-  REQUIRE(upper != nullptr);
-  CHECK(upper->with == "finger2");
-  RequireGuardNeeded(plan);
+  // A landing off its planned point: on MDF (ground friction 0.4) with fingers that
+  // only slide (SimulationSettings::fingers_turn false), whose surfaces the tip drags
+  // across the faces, the container's pivot slides 0.88 mm late in the tip, and finger
+  // 2's planned landing point is off the container. Landed there, the lift starts on
+  // finger 1 alone and the container falls onto it. Guarded (the paper's C0), the
+  // plan waits while finger 2 turns on until it presses. (With fingers that turn, the
+  // default, the pivot slides 0.04 mm and the landing needs no guard: no noise-free
+  // replay of the Table I plans, nor any of 30 paper-noise trials of the analytic
+  // ones, changes without it; docs/simulation.md.)
+  SimulationSettings sliding;
+  sliding.fingers_turn = false;
+  const Plan plan = BundledPlan("beverage_container", 0.059, "mdf");
+  RequireGuardNeeded(plan, sliding);
+  SimulationSettings blind;
+  blind.landing_max_turn = 0.0;
+  RequireSuccess(SimulatePlan(plan, blind));
 }
 
 TEST_CASE("a place lets go away from the faces the fingers end on, not their last contacts'", "[simulation]") {
@@ -192,42 +187,46 @@ TEST_CASE("a place lets go away from the faces the fingers end on, not their las
   }
 }
 
-TEST_CASE("a finger the plan leaves on a face without force touches it in the replay, not 2 radii inside",
+TEST_CASE("a finger the plan leaves on a face without force touches it in the replay, not a radius inside",
           "[simulation]") {
   // ompl:PDST's place of the chip carton on MDF (seed 1) ends with a regrasp that
-  // swings finger 2 from the carton's right face (world frame, the carton upside
-  // down) about 280 degrees round to its left face, where the release step starts
-  // with finger 2 on the face and no contact listed. Displaced as on its last listed
-  // contact (the right face's), the finger's surface would land 2 radii inside the
-  // left face and push the carton 10 mm along the ground.
-  const Plan plan = OmplPlan("PDST", "potato_chip_carton", 0.0605, "mdf", "place");
-  const Waypoint& end = plan.waypoints.back();
-  const Polygon polygon(plan.polygon);
+  // swings finger 2 about 280 degrees round the carton (upside down) from its right
+  // face to its left one, where the release step starts with finger 2 on the face and
+  // no contact listed. Replayed from the last waypoints of that swing on (the carton
+  // at rest, finger 1 on it): without a displacement there, the finger's centre would
+  // sit on the face, its surface a radius inside, and push the carton along the ground.
+  const Plan full = OmplPlan("PDST", "potato_chip_carton", 0.0605, "mdf", "place");
+  const Waypoint& end = full.waypoints.back();
+  const Polygon polygon(full.polygon);
   const auto body = [](const Waypoint& w, const Vec2& p_W) {
     return Vec2(Rotate(-w.object_pose.z(), Vec2(p_W - w.object_pose.head<2>())));
   };
   REQUIRE(polygon.BoundaryDistance(body(end, end.fingers[1])) < 1e-7);
-  const Waypoint* last_contact = nullptr;
-  for (const Waypoint& w : plan.waypoints) {
-    for (const PlanContact& c : w.contacts) {
-      if (c.with == "finger2") last_contact = &w;
-    }
+  const auto lists_finger2 = [](const Waypoint& w) {
+    return std::any_of(w.contacts.begin(), w.contacts.end(), [](const PlanContact& c) { return c.with == "finger2"; });
+  };
+  CHECK_FALSE(lists_finger2(end));
+  // The swing's last 5 waypoints before the release: finger 2 off the object.
+  Plan plan = full;
+  plan.waypoints.erase(plan.waypoints.begin(), plan.waypoints.end() - 6);
+  for (std::size_t k = 0; k + 1 < plan.waypoints.size(); ++k) {
+    const Waypoint& w = plan.waypoints[k];
+    REQUIRE(plan.steps[static_cast<std::size_t>(w.step)].kind == "regrasp");
+    REQUIRE_FALSE(lists_finger2(w));
+    REQUIRE(polygon.BoundaryDistance(body(w, w.fingers[1])) > 1e-4);
   }
-  REQUIRE(last_contact != nullptr);
-  REQUIRE(last_contact != &end);
-  // The two faces are the carton's opposite sides: body x of opposite signs.
-  REQUIRE(body(*last_contact, last_contact->fingers[1]).x() * body(end, end.fingers[1]).x() < 0);
   std::vector<SimulationSample> trace;
   RequireSuccess(SimulatePlan(plan, {}, {}, &trace));
   // At the plan's last waypoint (before the fingers back off) finger 2's centre is a
   // radius off the left face, to the contacts' softness.
   const SimulationSettings defaults;
-  const double t_end = defaults.settle_time + end.t;
+  const double t_end = defaults.settle_time + end.t - plan.waypoints.front().t;
   const auto at_end = std::find_if(trace.begin(), trace.end(), [&](const SimulationSample& s) { return s.t >= t_end; });
   REQUIRE(at_end != trace.end());
   const Vec2 f2_B = Rotate(-at_end->pose.z(), Vec2(at_end->fingers[1] - at_end->pose.head<2>()));
   CHECK_FALSE(polygon.ContainsStrictly(f2_B, 0.0));
   CHECK(polygon.BoundaryDistance(f2_B) == Approx(plan.finger_radius).margin(2e-4));
+  CHECK(std::abs(at_end->pose.x() - end.object_pose.x()) < 2e-4);
 }
 
 TEST_CASE("slip is sliding at the contacts, not the object turning with a compliant gripper",

@@ -45,6 +45,9 @@ struct SimulationSettings {
                                        ///< plane, whatever the finger distance d (0: the two finger springs
                                        ///< alone, mount_stiffness d^2 / 2)
   double mount_mass = 0.1;             ///< kCompliant: kg, each finger body (weight compensated)
+  bool fingers_turn = true;            ///< kCompliant: each finger turns with the gripper (the finger line), as a
+                                       ///< finger fixed to it does, and its contacts' torque about its centre
+                                       ///< turns the mount (false: fingers that only slide)
   double drive_timeconst = 0.001;      ///< solref[0] of the mocap connect constraint, s
   std::array<double, 5> drive_solimp{0.999, 0.9999, 0.001, 0.5, 2.0};  ///< its solimp
   double servo_kp = 2.0e4;             ///< position servo stiffness, N/m
@@ -88,6 +91,9 @@ struct SceneSpec {
 struct ContactReport {
   Vec2 ground_force = Vec2::Zero();                     ///< sum over ground contacts, N
   std::array<Vec2, 2> finger_force{Vec2::Zero(), Vec2::Zero()};  ///< per finger, N
+  /// Per finger, the moment of its forces on the object, at their contact points, about
+  /// the finger's centre (N m, CCW): what a finger fixed to the gripper passes to it.
+  std::array<double, 2> finger_torque{0.0, 0.0};
   int ground_contacts = 0;                               ///< active contact points
   std::array<int, 2> finger_contacts{0, 0};
   double ground_depth = 0.0;                             ///< deepest ground penetration, m
