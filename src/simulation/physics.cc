@@ -120,6 +120,56 @@ std::optional<Vec2> JustOff(const Polygon& polygon, const Waypoint& w, const Vec
   return Rotate(w.object_pose.z(), Vec2(-polygon.InwardNormal(edge)));
 }
 
+// A regrasp turns the gripper about the staying finger's axis, its centre: the moving
+// finger's centre swings about it. Between the last waypoint where the moving finger is
+// placed (`anchored`: a contact, or standing off) and the next, its centre goes round
+// the staying one by the plan's swing angle (unwrapped along the waypoints), the
+// distance and the angle's small mismatch at the landing blended in by the fraction of
+// the swing done. (The plan's point fingers swing about the staying point, and a
+// radius displacement blended between two faces shrinks mid-swing: on a swing that
+// leaves a face nearly along it, the finger's surface then ran through the face.)
+void SwingAboutCentres(const Plan& plan, const std::vector<std::array<bool, 2>>& anchored,
+                       std::vector<std::array<Vec2, 2>>& centres) {
+  const std::size_t n = plan.waypoints.size();
+  const auto kind_of = [&](std::size_t k) -> const PlanStep* {
+    const auto step = static_cast<std::size_t>(plan.waypoints[k].step);
+    return step < plan.steps.size() ? &plan.steps[step] : nullptr;
+  };
+  for (std::size_t a = 0; a + 1 < n; ++a) {
+    const PlanStep* step = kind_of(a + 1);
+    if (!step || step->kind != "regrasp" || (step->about != "finger1" && step->about != "finger2")) continue;
+    const std::size_t stay = step->about == "finger1" ? 0 : 1, move = 1 - stay;
+    if (!anchored[a][move] || anchored[a + 1][move]) continue;  // a: the swing's last placed waypoint
+    std::size_t b = a + 1;
+    while (b < n && !anchored[b][move]) ++b;
+    if (b == n) break;
+    // The stay finger holds still through the swing; the plan's swing angle per waypoint.
+    bool still = true;
+    std::vector<double> swung(b - a + 1, 0.0);
+    for (std::size_t k = a + 1; k <= b && still; ++k) {
+      const Waypoint& w0 = plan.waypoints[k - 1];
+      const Waypoint& w1 = plan.waypoints[k];
+      still = (centres[k][stay] - centres[a][stay]).norm() < 1e-9;
+      const Vec2 r0 = w0.fingers[move] - w0.fingers[stay], r1 = w1.fingers[move] - w1.fingers[stay];
+      swung[k - a] = swung[k - a - 1] + std::atan2(Cross(r0, r1), r0.dot(r1));
+    }
+    const double total = swung.back();
+    if (!still || !(std::abs(total) > 1e-9)) {
+      a = b - 1;
+      continue;
+    }
+    const Vec2 c = centres[a][stay];
+    const Vec2 from = centres[a][move] - c, to = centres[b][move] - c;
+    const double mismatch = std::remainder(std::atan2(Cross(from, to), from.dot(to)) - total, 2 * kPi);
+    for (std::size_t k = a + 1; k < b; ++k) {
+      const double u = swung[k - a] / total;
+      const double radius = (1 - u) * from.norm() + u * to.norm();
+      centres[k][move] = c + radius * Rotate(swung[k - a] + u * mismatch, Vec2(from.normalized()));
+    }
+    a = b - 1;
+  }
+}
+
 // Finger centres along the plan: each finger's surface on its contact point, or the
 // plan's gap off the object for a finger standing just off it; the radius
 // displacement blended over the stretches where the finger is away from the object.
@@ -130,6 +180,7 @@ std::vector<std::array<Vec2, 2>> FingerCentres(const Plan& plan, const Vec2& off
   const std::size_t n = plan.waypoints.size();
   const Polygon polygon(plan.polygon);
   std::vector<std::array<Vec2, 2>> centres(n);
+  std::vector<std::array<bool, 2>> anchored(n, {false, false});  // placed by a contact or a standoff
   for (int i = 0; i < 2; ++i) {
     const std::string name = i == 0 ? "finger1" : "finger2";
     // Finger 2's guarded turn, from its first contact on (GuardedApproach gives a
@@ -175,8 +226,10 @@ std::vector<std::array<Vec2, 2>> FingerCentres(const Plan& plan, const Vec2& off
       const std::array<Vec2, 2>& f = plan.waypoints[k].fingers;
       const Vec2 point = i == 0 ? f[0] : Vec2(f[0] + Rotate(rotation[k], Vec2(f[1] - f[0])));
       centres[k][static_cast<std::size_t>(i)] = point + s + offset;
+      anchored[k][static_cast<std::size_t>(i)] = shift[k].has_value();
     }
   }
+  SwingAboutCentres(plan, anchored, centres);
   return centres;
 }
 

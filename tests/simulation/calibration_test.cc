@@ -264,6 +264,30 @@ TEST_CASE("the compliant mount turns the gripper by the load's moment over its r
   const Vec2 f1 = grasp.spec.fingers[0], f2 = grasp.spec.fingers[1];
   const double d = (f2 - f1).norm();
   const double weight = grasp.spec.object.mass * kG;
+  // After 2 s at rest: the finger line's turn, and the contact forces' moment (CCW)
+  // about the fingers' midpoint, taken at the finger centres and at the contact points.
+  struct Held {
+    double turn = 0, at_centres = 0, at_contacts = 0;
+    Vec2 force = Vec2::Zero();
+    double spin = 0;
+  };
+  const auto hold = [&](const SimulationSettings& settings) {
+    PhysicsScene scene(grasp.spec, settings);
+    scene.Advance(2.0);
+    Held h;
+    const Vec2 now = scene.FingerPosition(1) - scene.FingerPosition(0);
+    h.turn = std::atan2(Cross(f2 - f1, now), (f2 - f1).dot(now));
+    const Vec2 middle = 0.5 * (scene.FingerPosition(0) + scene.FingerPosition(1));
+    const ContactReport contacts = scene.Contacts();
+    for (int i = 0; i < 2; ++i) {
+      h.at_centres += Cross(scene.FingerPosition(i) - middle, Vec2(-contacts.finger_force[i]));
+      h.at_contacts -= contacts.finger_torque[i];
+      h.force += contacts.finger_force[i];
+    }
+    h.at_contacts += h.at_centres;
+    h.spin = scene.ObjectVelocity().z();
+    return h;
+  };
   struct Case {
     double rotation_stiffness;
     double expected_k;
@@ -273,44 +297,25 @@ TEST_CASE("the compliant mount turns the gripper by the load's moment over its r
                        defaults.mount_rotation_stiffness}, Case{30.0, 30.0}}) {
     SimulationSettings settings;
     settings.mount_rotation_stiffness = c.rotation_stiffness;
-    PhysicsScene scene(grasp.spec, settings);
-    scene.Advance(2.0);
-    const Vec2 now = scene.FingerPosition(1) - scene.FingerPosition(0);
-    const double turn = std::atan2(Cross(f2 - f1, now), (f2 - f1).dot(now));
-    const Vec2 middle = 0.5 * (scene.FingerPosition(0) + scene.FingerPosition(1));
-    const ContactReport contacts = scene.Contacts();
-    double moment = 0;  // CCW positive
-    for (int i = 0; i < 2; ++i)
-      moment += Cross(scene.FingerPosition(i) - middle, Vec2(-contacts.finger_force[i])) - contacts.finger_torque[i];
+    const Held h = hold(settings);
     // The fingers carry the whole weight.
-    CHECK((contacts.finger_force[0] + contacts.finger_force[1] - Vec2(0, weight)).norm() < 0.01 * weight);
+    CHECK((h.force - Vec2(0, weight)).norm() < 0.01 * weight);
     std::printf("mount rotation stiffness %.3g N m/rad (d = %.1f mm): turned %.4g rad, M / K = %.4g rad\n",
-                c.expected_k, d * 1e3, turn, moment / c.expected_k);
-    REQUIRE(std::abs(moment) > 0.05);
-    CHECK(std::abs(scene.ObjectVelocity().z()) < 1e-3);
-    CHECK(turn == Approx(moment / c.expected_k).epsilon(0.01));
+                c.expected_k, d * 1e3, h.turn, h.at_contacts / c.expected_k);
+    REQUIRE(std::abs(h.at_contacts) > 0.05);
+    CHECK(std::abs(h.spin) < 1e-3);
+    CHECK(h.turn == Approx(h.at_contacts / c.expected_k).epsilon(0.01));
   }
   // Fingers that only slide send their friction torque to the world: the gripper then
   // turns by the moment of the forces at the finger centres alone, about 7 % less.
   SimulationSettings sliding;
   sliding.fingers_turn = false;
-  PhysicsScene scene(grasp.spec, sliding);
-  scene.Advance(2.0);
-  const Vec2 now = scene.FingerPosition(1) - scene.FingerPosition(0);
-  const double turn = std::atan2(Cross(f2 - f1, now), (f2 - f1).dot(now));
-  const Vec2 middle = 0.5 * (scene.FingerPosition(0) + scene.FingerPosition(1));
-  const ContactReport contacts = scene.Contacts();
-  double at_centres = 0, at_contacts = 0;
-  for (int i = 0; i < 2; ++i) {
-    at_centres += Cross(scene.FingerPosition(i) - middle, Vec2(-contacts.finger_force[i]));
-    at_contacts -= contacts.finger_torque[i];
-  }
-  at_contacts += at_centres;
+  const Held h = hold(sliding);
   const double k = sliding.mount_rotation_stiffness;
   std::printf("fingers that only slide: turned %.4g rad, at the centres M / K = %.4g, at the contacts %.4g rad\n",
-              turn, at_centres / k, at_contacts / k);
-  CHECK(turn == Approx(at_centres / k).epsilon(0.01));
-  CHECK(std::abs(at_contacts - at_centres) > 0.03 * std::abs(at_centres));
+              h.turn, h.at_centres / k, h.at_contacts / k);
+  CHECK(h.turn == Approx(h.at_centres / k).epsilon(0.01));
+  CHECK(std::abs(h.at_contacts - h.at_centres) > 0.03 * std::abs(h.at_centres));
 }
 
 TEST_CASE("a mount too stiff for the timestep is refused, not integrated into a blow-up",

@@ -229,6 +229,33 @@ TEST_CASE("a finger the plan leaves on a face without force touches it in the re
   CHECK(std::abs(at_end->pose.x() - end.object_pose.x()) < 2e-4);
 }
 
+TEST_CASE("a regrasp swings the moving finger's centre about the staying finger's", "[simulation]") {
+  // The gripper turns about the staying finger's axis, so the distance between the
+  // finger centres can only go from its value where the swing leaves to its value
+  // where it lands (point fingers delta apart have their centres a radius out along
+  // their faces' normals, so the two differ when the faces do). ompl:PDST's place of the
+  // chip carton on MDF (seed 1) swings finger 1 about finger 2 from the face finger 2
+  // is on round to the next: 60.5 mm between the centres at the start, 64.6 mm at the
+  // landing. A radius displacement blended between the two faces instead shrinks
+  // mid-swing and asks the gripper to close to 58.5 mm.
+  const Plan plan = OmplPlan("PDST", "potato_chip_carton", 0.0605, "mdf", "place");
+  std::size_t swing = 0;
+  while (swing < plan.steps.size() && !(plan.steps[swing].kind == "regrasp" && plan.steps[swing].about == "finger2"))
+    ++swing;
+  REQUIRE(swing < plan.steps.size());
+  std::vector<SimulationSample> trace;
+  SimulatePlan(plan, {}, {}, &trace);
+  std::vector<double> spacing;
+  for (const SimulationSample& s : trace) {
+    if (s.step == static_cast<int>(swing)) spacing.push_back((s.fingers[1] - s.fingers[0]).norm());
+  }
+  REQUIRE(spacing.size() > 100);
+  const double lo = std::min(spacing.front(), spacing.back()), hi = std::max(spacing.front(), spacing.back());
+  CHECK(hi - lo > 0.003);  // the two faces' displacements differ
+  CHECK(*std::min_element(spacing.begin(), spacing.end()) > lo - 1e-4);
+  CHECK(*std::max_element(spacing.begin(), spacing.end()) < hi + 1e-4);
+}
+
 TEST_CASE("slip is sliding at the contacts, not the object turning with a compliant gripper",
           "[simulation]") {
   // The steel bar's lift holds it across its 25.4 mm width, fingers 3.6 mm apart
