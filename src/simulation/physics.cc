@@ -104,6 +104,21 @@ void AddFinger2Turn(const Plan& plan, std::size_t from, double turn, std::vector
     turns[j] += land == n ? turn : turn * double(land - j) / double(land - k + 1);
 }
 
+// Away from the object for a point p_B (body frame) outside it: the unit direction from
+// the nearest boundary point to p_B, or, within `on_boundary` of the boundary, the
+// outward normal of the face it is on. Nothing for a point `within` or farther off,
+// nor for NaN.
+std::optional<Vec2> AwayFrom(const Polygon& polygon, const Vec2& p_B, double on_boundary,
+                             double within = INFINITY) {
+  const int edge = polygon.ClosestEdge(p_B);
+  if (edge < 0) return std::nullopt;
+  const Vec2 d = p_B - polygon.ClosestBoundaryPoint(p_B);
+  const double gap = d.norm();
+  if (!(gap < within)) return std::nullopt;
+  if (gap > on_boundary) return Vec2(d / gap);
+  return Vec2(-polygon.InwardNormal(edge));
+}
+
 // For a point finger outside the object but within 1 mm of it (a tip's idle finger
 // standing off), the unit direction from the nearest boundary point to it; for one on
 // the boundary (a place's finger where the last regrasp leaves it, touching without
@@ -111,13 +126,9 @@ void AddFinger2Turn(const Plan& plan, std::size_t from, double turn, std::vector
 std::optional<Vec2> JustOff(const Polygon& polygon, const Waypoint& w, const Vec2& p_W) {
   const Vec2 p_B = Rotate(-w.object_pose.z(), Vec2(p_W - w.object_pose.head<2>()));
   if (polygon.ContainsStrictly(p_B, 1e-7)) return std::nullopt;
-  const Vec2 d = p_B - polygon.ClosestBoundaryPoint(p_B);
-  const double gap = d.norm();
-  if (!(gap < 1e-3)) return std::nullopt;
-  if (gap > 1e-7) return Rotate(w.object_pose.z(), Vec2(d / gap));
-  const int edge = polygon.ClosestEdge(p_B);
-  if (edge < 0) return std::nullopt;
-  return Rotate(w.object_pose.z(), Vec2(-polygon.InwardNormal(edge)));
+  const std::optional<Vec2> away = AwayFrom(polygon, p_B, 1e-7, 1e-3);
+  if (!away) return std::nullopt;
+  return Rotate(w.object_pose.z(), *away);
 }
 
 // A regrasp turns the gripper about the staying finger's axis, its centre: the moving
@@ -131,12 +142,9 @@ std::optional<Vec2> JustOff(const Polygon& polygon, const Waypoint& w, const Vec
 void SwingAboutCentres(const Plan& plan, const std::vector<std::array<bool, 2>>& anchored,
                        std::vector<std::array<Vec2, 2>>& centres) {
   const std::size_t n = plan.waypoints.size();
-  const auto kind_of = [&](std::size_t k) -> const PlanStep* {
-    const auto step = static_cast<std::size_t>(plan.waypoints[k].step);
-    return step < plan.steps.size() ? &plan.steps[step] : nullptr;
-  };
   for (std::size_t a = 0; a + 1 < n; ++a) {
-    const PlanStep* step = kind_of(a + 1);
+    const auto index = static_cast<std::size_t>(plan.waypoints[a + 1].step);
+    const PlanStep* step = index < plan.steps.size() ? &plan.steps[index] : nullptr;
     if (!step || step->kind != "regrasp" || (step->about != "finger1" && step->about != "finger2")) continue;
     const std::size_t stay = step->about == "finger1" ? 0 : 1, move = 1 - stay;
     if (!anchored[a][move] || anchored[a + 1][move]) continue;  // a: the swing's last placed waypoint
@@ -191,9 +199,9 @@ std::vector<std::array<Vec2, 2>> FingerCentres(const Plan& plan, const Vec2& off
     for (std::size_t k = 0; k < n; ++k) {
       const Waypoint& w = plan.waypoints[k];
       const auto step = static_cast<std::size_t>(w.step);
-      // A regrasp's swing passes faces and corners on its way: it blends from the
-      // contact it leaves to the one it lands on (near a corner it lands by, a
-      // displacement off that corner would swing the finger's surface through it).
+      // A regrasp's swing passes faces and corners on its way: it runs whole from the
+      // contact it leaves to the one it lands on (SwingAboutCentres; a displacement off
+      // a corner it passes near its landing would swing the finger's surface through it).
       const bool swing = step < plan.steps.size() && plan.steps[step].kind == "regrasp";
       if (const PlanContact* c = FindContact(w, name)) {
         shift[k] = -(plan.finger_radius + clearance) * Rotate(rotation[k], c->normal.normalized());
@@ -416,9 +424,8 @@ SimulationResult SimulatePlan(const Plan& plan, const SimulationSettings& settin
     const Polygon polygon(plan.polygon);
     for (std::size_t f = 0; f < 2; ++f) {
       const Vec2 p_B = Rotate(-end.object_pose.z(), Vec2(end.fingers[f] - end.object_pose.head<2>()));
-      const Vec2 d = p_B - polygon.ClosestBoundaryPoint(p_B);
-      const Vec2 out_B = d.norm() > 1e-5 ? Vec2(d.normalized()) : Vec2(-polygon.InwardNormal(polygon.ClosestEdge(p_B)));
-      away[f] = 0.010 * Rotate(end.object_pose.z(), out_B);
+      if (const std::optional<Vec2> out_B = AwayFrom(polygon, p_B, 1e-5))
+        away[f] = 0.010 * Rotate(end.object_pose.z(), *out_B);
     }
   }
 

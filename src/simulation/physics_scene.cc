@@ -301,7 +301,7 @@ void PhysicsScene::Step() {
     s.d->qfrc_applied[s.finger_dof_y[i]] -= s.finger_mass * s.gravity.y();
   }
   mj_step(s.m, s.d);
-  if (s.compliant && s.finger_dof_turn[0] >= 0) {
+  if (s.finger_dof_turn[0] >= 0) {
     s.finger_torque = 0;
     for (int i = 0; i < s.nfingers; ++i)
       s.finger_torque += sim::kFingerTurnArmature * (s.d->qvel[s.finger_dof_turn[i]] - s.turn_rate) / s.m->opt.timestep;
