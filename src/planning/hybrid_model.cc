@@ -772,6 +772,25 @@ struct Model::Impl {
     return Landing{*next, dir * next_turn};
   }
 
+  // The arc of radius delta about `stay` from angle `start` through `swing` (body frame)
+  // passes no corner of the object nearer than options.swing_clearance, but those that
+  // near its ends `from` and `to`. A corner's nearest point on the circle is on its ray
+  // from the centre; off the arc, an end of the arc is nearer, and the ends are exempt.
+  bool SwingClearsCorners(const Vec2& stay, const Vec2& from, const Vec2& to, double start, double swing) const {
+    const double clear = options.swing_clearance;
+    if (!(clear > 0)) return true;
+    for (int v = 0; v < poly.size(); ++v) {
+      const Vec2& q = poly.vertex(v);
+      if ((q - from).norm() < clear || (q - to).norm() < clear) continue;
+      if (std::abs((q - stay).norm() - problem.gripper.delta) >= clear) continue;
+      // The corner's angle from the start, measured in the swing's direction.
+      const double at = Wrap(Angle(q - stay) - start);
+      const double ahead = swing > 0 ? (at < 0 ? at + 2 * kPi : at) : (at > 0 ? at - 2 * kPi : at);
+      if (std::abs(ahead) < std::abs(swing)) return false;
+    }
+    return true;
+  }
+
   State Regrasp(const State& s, const Control& c, bool about_finger1, Trace* trace) const {
     if (s.grasp >= kMaxModes || s.pivot >= n) return Broken(s);
     if (arm && !about_finger1) return Broken(s);  // finger 1 would leave the arm's circle
@@ -835,6 +854,7 @@ struct Model::Impl {
     if (LowestOnArc(stay_W.y(), start + pose.z(), landing->swing) < problem.gripper.finger_radius - 1e-12) {
       return Broken(s);
     }
+    if (!SwingClearsCorners(stay.p_B, move.p_B, landing->point.p_B, start, landing->swing)) return Broken(s);
     Vec2 previous_W = ToWorld(pose, swung(0, record_n));
     for (int k = 1; k <= record_n; ++k) {
       const Vec2 p_W = ToWorld(pose, swung(k, record_n));

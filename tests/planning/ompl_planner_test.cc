@@ -132,14 +132,18 @@ TEST_CASE("OMPL: a PDST path joined at near-equal states is still written as a v
   // PDST takes states within float epsilon of each other for one, so its path for the
   // wool spool (seed 1) joins motions at states 2 nm apart in finger 1's arc length;
   // replayed from the start, a regrasp about finger 2 then fails by rounding. The plan
-  // goes on from the path's own state there (and was an internal error before).
+  // goes on from the path's own state there (and was an internal error before). That
+  // path was searched without the swings' corner clearance (with it, PDST finds no
+  // wool-spool plan in 20 s).
   const SurfaceTable surfaces = BundledSurfaces();
   const ObjectModel spool = ReadObjectFile(std::string(TIPPICK_SOURCE_DATA_DIR) + "/objects/wool_spool.yaml", surfaces);
   PlanningProblem problem(spool, GripperSpec{0.056, 0.004});
   problem.mu_ground = surfaces.at("rubber");
   problem.mu_finger = spool.mu_finger.value_or(0.5);
   problem.rest_edge = spool.rest_edge.value_or(-1);
-  const Plan plan = PlanOmpl(problem, Options("PDST", 1));
+  OmplPlannerOptions options = Options("PDST", 1);
+  options.model.swing_clearance = 0.0;
+  const Plan plan = PlanOmpl(problem, options);
   CheckSolvedPlan(plan, problem);
 }
 

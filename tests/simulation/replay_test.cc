@@ -28,16 +28,26 @@ void RequireSuccess(const SimulationResult& r) {
   CHECK(r.failure_time == -1.0);
 }
 
-// A verified plan of a bundled object by an OMPL planner, seed 1.
+// A verified plan of a bundled object by an OMPL planner, seed 1, with the hybrid
+// model's options `model`.
 Plan OmplPlan(const std::string& planner, const std::string& object, double delta, const std::string& surface,
-              const std::string& task = "pick") {
+              const std::string& task = "pick", const hybrid::ModelOptions& model = {}) {
   OmplPlannerOptions options;
   options.planner = planner;
   options.seed = 1;
   options.time_limit = 20.0;  // generous: the search stops at its first plan
+  options.model = model;
   Plan plan = PlanOmpl(test::BundledProblem(object, delta, surface, task), options);
   REQUIRE(plan.status == "solved");
   return plan;
+}
+
+// The hybrid model as it was before the swings' corner clearance (session 8's
+// searches, whose plans some tests below take apart).
+hybrid::ModelOptions NoCornerClearance() {
+  hybrid::ModelOptions model;
+  model.swing_clearance = 0.0;
+  return model;
 }
 
 // Without the force guards (landing_max_turn 0) the plan's object slips out of the
@@ -156,12 +166,13 @@ TEST_CASE("a regrasp lands finger 2 by a force guard: off by the pivot's slide, 
 }
 
 TEST_CASE("a place lets go away from the faces the fingers end on, not their last contacts'", "[simulation]") {
-  // ompl:KPIECE1's place of the 25 ml container on MDF (seed 1) swings finger 1 about
+  // ompl:KPIECE1's place of the 25 ml container on MDF (seed 1, searched without the
+  // swings' corner clearance) swings finger 1 about
   // finger 2 from the left face over the top to the right one, where it stands off
   // through the last tip and comes back onto the face only as the place ends. Backed
   // off along its last listed contact's normal (the left face's), it would push the
   // container 9.6 mm along the ground after the release.
-  const Plan plan = OmplPlan("KPIECE1", "beverage_container_25ml", 0.059, "mdf", "place");
+  const Plan plan = OmplPlan("KPIECE1", "beverage_container_25ml", 0.059, "mdf", "place", NoCornerClearance());
   const Waypoint& end = plan.waypoints.back();
   const Vec2* last_normal = nullptr;
   for (const Waypoint& w : plan.waypoints) {
@@ -189,13 +200,14 @@ TEST_CASE("a place lets go away from the faces the fingers end on, not their las
 
 TEST_CASE("a finger the plan leaves on a face without force touches it in the replay, not a radius inside",
           "[simulation]") {
-  // ompl:PDST's place of the chip carton on MDF (seed 1) ends with a regrasp that
+  // ompl:PDST's place of the chip carton on MDF (seed 1, searched without the swings'
+  // corner clearance) ends with a regrasp that
   // swings finger 2 about 280 degrees round the carton (upside down) from its right
   // face to its left one, where the release step starts with finger 2 on the face and
   // no contact listed. Replayed from the last waypoints of that swing on (the carton
   // at rest, finger 1 on it): without a displacement there, the finger's centre would
   // sit on the face, its surface a radius inside, and push the carton along the ground.
-  const Plan full = OmplPlan("PDST", "potato_chip_carton", 0.0605, "mdf", "place");
+  const Plan full = OmplPlan("PDST", "potato_chip_carton", 0.0605, "mdf", "place", NoCornerClearance());
   const Waypoint& end = full.waypoints.back();
   const Polygon polygon(full.polygon);
   const auto body = [](const Waypoint& w, const Vec2& p_W) {
@@ -236,9 +248,10 @@ TEST_CASE("a regrasp swings the moving finger's centre about the staying finger'
   // their faces' normals, so the two differ when the faces do). ompl:PDST's place of the
   // chip carton on MDF (seed 1) swings finger 1 about finger 2 from the face finger 2
   // is on round to the next: 60.5 mm between the centres at the start, 64.6 mm at the
-  // landing. A radius displacement blended between the two faces instead shrinks
+  // landing (the plan searched without the swings' corner clearance). A radius
+  // displacement blended between the two faces instead shrinks
   // mid-swing and asks the gripper to close to 58.5 mm.
-  const Plan plan = OmplPlan("PDST", "potato_chip_carton", 0.0605, "mdf", "place");
+  const Plan plan = OmplPlan("PDST", "potato_chip_carton", 0.0605, "mdf", "place", NoCornerClearance());
   std::size_t swing = 0;
   while (swing < plan.steps.size() && !(plan.steps[swing].kind == "regrasp" && plan.steps[swing].about == "finger2"))
     ++swing;
@@ -254,6 +267,53 @@ TEST_CASE("a regrasp swings the moving finger's centre about the staying finger'
   CHECK(hi - lo > 0.003);  // the two faces' displacements differ
   CHECK(*std::min_element(spacing.begin(), spacing.end()) > lo - 1e-4);
   CHECK(*std::max_element(spacing.begin(), spacing.end()) < hi + 1e-4);
+}
+
+// The nearest a regrasp swing's moving finger (its recorded waypoints off the object)
+// comes to a corner of the object, leaving out corners within `ends` of where each
+// swing's recorded stretch starts or stops.
+double NearestCornerPass(const Plan& plan, double ends) {
+  double nearest = INFINITY;
+  std::vector<Vec2> stretch;
+  const auto finish = [&]() {
+    for (const Vec2& p : stretch) {
+      for (const Vec2& q : plan.polygon) {
+        if ((q - stretch.front()).norm() < ends || (q - stretch.back()).norm() < ends) continue;
+        nearest = std::min(nearest, (p - q).norm());
+      }
+    }
+    stretch.clear();
+  };
+  for (const Waypoint& w : plan.waypoints) {
+    const PlanStep& step = plan.steps[static_cast<std::size_t>(w.step)];
+    const int move = step.about == "finger1" ? 1 : 0;
+    const std::string name = move == 1 ? "finger2" : "finger1";
+    const bool off = std::none_of(w.contacts.begin(), w.contacts.end(), [&](const PlanContact& c) { return c.with == name; });
+    if (step.kind == "regrasp" && off) {
+      stretch.push_back(Rotate(-w.object_pose.z(), Vec2(w.fingers[move] - w.object_pose.head<2>())));
+    } else if (!stretch.empty()) {
+      finish();
+    }
+  }
+  if (!stretch.empty()) finish();
+  return nearest;
+}
+
+TEST_CASE("a regrasp swing keeps clear of the object's corners: one that grazes the rim catches it",
+          "[simulation]") {
+  // ompl:KPIECE1's place of the 50 ml container on MDF (seed 1), planned without the
+  // hybrid model's corner clearance, swings finger 1 about finger 2 along the taper,
+  // its point 0.28 mm off the rim's corner: replayed, the finger catches the rim with
+  // 7 N and the container slides at the pivot. With the default 1 mm the search finds
+  // another plan, and it places the container.
+  const Plan grazing = OmplPlan("KPIECE1", "beverage_container_50ml", 0.059, "mdf", "place", NoCornerClearance());
+  CHECK(NearestCornerPass(grazing, 0.0015) < 0.0005);
+  const SimulationResult caught = SimulatePlan(grazing);
+  CHECK_FALSE(caught.success);
+  CHECK(caught.reason == FailureReason::kSlidAtPivot);
+  const Plan clear = OmplPlan("KPIECE1", "beverage_container_50ml", 0.059, "mdf", "place");
+  CHECK(NearestCornerPass(clear, 0.0015) >= hybrid::ModelOptions{}.swing_clearance - 1e-9);
+  RequireSuccess(SimulatePlan(clear));
 }
 
 TEST_CASE("slip is sliding at the contacts, not the object turning with a compliant gripper",

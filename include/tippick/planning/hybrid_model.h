@@ -64,6 +64,11 @@ struct ModelOptions {
   /// on the object). Only the trace changes: the search's states, whose operations
   /// the ground and one finger certify, stay the same.
   double tip_clearance = 0.0002;
+  /// A regrasp's swing keeps the moving finger at least this far from every corner
+  /// (vertex) of the object it passes, m; corners this near where the swing leaves or
+  /// lands are exempt. A swing that grazes a corner catches it with any error of the
+  /// arm (docs/planner.md). 0: no such limit.
+  double swing_clearance = 0.001;
 };
 
 /// Dense, certified record of operations, in the plan file's terms.
