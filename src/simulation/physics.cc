@@ -110,12 +110,12 @@ void AddFinger2Turn(const Plan& plan, std::size_t from, double turn, std::vector
 // nor for NaN.
 std::optional<Vec2> AwayFrom(const Polygon& polygon, const Vec2& p_B, double on_boundary,
                              double within = INFINITY) {
-  const int edge = polygon.ClosestEdge(p_B);
-  if (edge < 0) return std::nullopt;
   const Vec2 d = p_B - polygon.ClosestBoundaryPoint(p_B);
   const double gap = d.norm();
-  if (!(gap < within)) return std::nullopt;
+  if (!(gap < within)) return std::nullopt;  // also NaN
   if (gap > on_boundary) return Vec2(d / gap);
+  const int edge = polygon.ClosestEdge(p_B);
+  if (edge < 0) return std::nullopt;
   return Vec2(-polygon.InwardNormal(edge));
 }
 
