@@ -33,6 +33,7 @@ struct PlanOptions {
   std::optional<double> max_grip_force;
   double tip_clearance = AnalyticPlannerOptions{}.tip_clearance;
   double lift_height = AnalyticPlannerOptions{}.lift_height;
+  double hold_stiffness = GripperSpec{}.hold_stiffness;
   std::optional<int> rest_edge;
   std::string planner = "analytic";
   double time_limit = 10.0;
@@ -84,11 +85,13 @@ int RunPlan(const PlanOptions& o) {
   if (!(std::isfinite(o.lift_height) && o.lift_height >= 0.005 && o.lift_height <= 1.0)) {
     ThrowInvalidData("--lift-height must be a height from 0.005 to 1 m");
   }
+  if (!(o.hold_stiffness > 0.0)) ThrowInvalidData("--hold-stiffness must be a stiffness > 0 N m/rad (inf: rigid)");
   const SurfaceTable surfaces = BundledSurfaces();
   const ObjectModel object = ReadObjectFile(o.object_path, surfaces);
 
   PlanningProblem problem{object, GripperSpec{*o.delta, o.finger_radius}};
   if (o.max_grip_force) problem.gripper.max_grip_force = *o.max_grip_force;
+  problem.gripper.hold_stiffness = o.hold_stiffness;
   problem.mu_finger = o.mu_finger.value_or(object.mu_finger.value_or(kDefaultFingerFriction));
   if (o.mu_ground) {
     problem.mu_ground = *o.mu_ground;
@@ -188,6 +191,9 @@ void RegisterPlan(CLI::App& app, int& exit_code) {
               "plans may hold only while the fingers squeeze the object (docs/planner.md)");
   c->add_option("--lift-height", o->lift_height,
                 "analytic planner: the lift ends with the object's lowest point this high, m (default 0.020)");
+  c->add_option("--hold-stiffness", o->hold_stiffness,
+                "how stiffly gripper and arm resist the held object's turn, N m/rad: the lift also clears "
+                "the ground with the object turned by gravity's moment over this (default 2; inf: rigid)");
   c->add_option("--rest-edge", o->rest_edge, "resting edge at the start (see inspect)");
   c->add_option("--planner", o->planner, "planner name (see --list-planners)");
   c->add_option("--time", o->time_limit, "planning time limit of an OMPL planner, s (default 10; the search stops at its first plan)");

@@ -66,6 +66,7 @@ struct Setup {
   Vec2 com_B;
   double mass, gravity, delta, finger_radius, mu_ground, mu_finger;
   double max_grip_force;  ///< N, the lift's bound on the fingers' total normal force
+  double hold_stiffness;  ///< N m/rad, the hold's give the lift allows for (LiftRise)
   AnalyticPlannerOptions options;
   GripperGeometry gripper_body;
   bool mirrored = false;   ///< the mirror image (clockwise tipping)
@@ -512,9 +513,9 @@ class Procedure {
     }
     StandBack();
     AddStep(Step("lift"));
-    double lowest = INFINITY;
-    for (const Vec2& v : VerticesW(pose_)) lowest = std::min(lowest, v.y());
-    const double rise = s_.options.lift_height - lowest;
+    const Vec2 grasp = 0.5 * (FingerW(f1_, pose_) + FingerW(f2_, pose_));
+    const double rise = LiftRise(VerticesW(pose_), grasp, ToWorld(pose_, s_.com_B), s_.mass * s_.gravity,
+                                 s_.options.lift_height, s_.hold_stiffness);
     const int n = std::max(1, static_cast<int>(std::ceil(rise / s_.options.max_travel)));
     const Vec3 base = pose_;
     for (int k = 1; k <= n; ++k) {
@@ -1140,7 +1141,7 @@ Plan PlanAnalytic(const PlanningProblem& problem, const AnalyticPlannerOptions& 
       const int rest_j = cw ? MirrorVertex(rest.index, n) : rest.end_vertex;
       const Setup setup{mirrored_or_not, com_B, object.mass, problem.gravity, problem.gripper.delta,
                         problem.gripper.finger_radius, problem.mu_ground, problem.mu_finger,
-                        problem.gripper.max_grip_force, opts,
+                        problem.gripper.max_grip_force, problem.gripper.hold_stiffness, opts,
                         problem.gripper_body, cw, has_obstacles};
       if (cw && !mirrored_pairs) {
         mirrored_pairs = FindAntipodalPairs(setup.polygon, setup.delta, setup.mu_finger);

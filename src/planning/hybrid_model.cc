@@ -153,7 +153,7 @@ struct Model::Impl {
   Vec3 Pose(const State& s) const {
     const int v = s.pivot % n;
     const Vec2 p = Rotate(s.theta, poly.vertex(v));
-    const Vec2 up = s.pivot >= n ? LiftOffset(s).value_or(Vec2(0.0, options.lift_height)) : Vec2(0.0, 0.0);
+    const Vec2 up = s.pivot >= n ? LiftOffset(s).value_or(Vec2(0.0, LiftRiseOf(s))) : Vec2(0.0, 0.0);
     Vec3 pose(s.x - p.x(), -p.y() + up.y(), s.theta);
     if (arm) pose.x() += up.x();  // the arm's lift moves sideways too
     return pose;
@@ -202,9 +202,22 @@ struct Model::Impl {
     return std::abs(jump.x()) < kPi && std::abs(jump.y()) < kPi;
   }
 
+  // How far the lift raises the object of state s (lifted or not): from its pose on
+  // the ground until it clears it by lift_height, also turned in the hold (LiftRise).
+  double LiftRiseOf(const State& s) const {
+    State ground = s;
+    ground.pivot = s.pivot % n;
+    const std::optional<Fingers> f = FingersOf(s);
+    const Vec3 pose = Pose(ground);
+    if (!f) return options.lift_height;  // no grasp: the pivot's height, 0, is the lowest
+    const Vec2 grasp = 0.5 * (ToWorld(pose, f->f1.p_B) + ToWorld(pose, f->f2.p_B));
+    return LiftRise(VerticesW(pose), grasp, ToWorld(pose, com_B), problem.object.mass * problem.gravity,
+                    options.lift_height, problem.gripper.hold_stiffness);
+  }
+
   // The arm's lift: motor 1 alone turns finger 1 about the axis (phi fixed), from
   // angle a0 to a1 on the circle of radius r, towards the circle's top, until the
-  // object is lift_height up. None when the circle does not rise that far or finger
+  // object has risen LiftRiseOf(s). None when the circle does not rise that far or finger
   // 1 is straight above the axis (the motion would start sideways).
   struct LiftArc {
     Vec2 centre = Vec2::Zero();
@@ -221,7 +234,7 @@ struct Model::Impl {
     const Vec2 d = ToWorld(Pose(ground), AtArc(s.u).p_B) - centre;
     const double r = d.norm();
     if (!(r > 0) || std::abs(d.x()) < 1e-9) return std::nullopt;
-    const double top = (d.y() + options.lift_height) / r;  // sin of the final angle
+    const double top = (d.y() + LiftRiseOf(s)) / r;  // sin of the final angle
     if (top > 1.0) return std::nullopt;
     LiftArc arc{centre, r, Angle(d), 0.0};
     if (d.x() > 0) {
@@ -235,7 +248,7 @@ struct Model::Impl {
 
   // The lifted pose's translation from the pose on the ground.
   std::optional<Vec2> LiftOffset(const State& s) const {
-    if (!arm) return Vec2(0.0, options.lift_height);
+    if (!arm) return Vec2(0.0, LiftRiseOf(s));
     const std::optional<LiftArc> arc = ArmLiftArc(s);
     if (!arc) return std::nullopt;
     return arc->At(1.0) - arc->At(0.0);
@@ -912,10 +925,11 @@ struct Model::Impl {
     // Straight up; with the arm, finger 1 along its circle about the axis.
     const std::optional<LiftArc> arc = arm ? ArmLiftArc(s) : std::nullopt;
     if (arm && !arc) return Broken(s);
-    const double travel = arc ? arc->r * std::abs(arc->a1 - arc->a0) : options.lift_height;
+    const double rise = LiftRiseOf(s);
+    const double travel = arc ? arc->r * std::abs(arc->a1 - arc->a0) : rise;
     const int steps = std::max(1, static_cast<int>(std::ceil(travel / options.max_travel)));
     auto lifted = [&](int k) {
-      if (!arc) return Vec3(base + Vec3(0, options.lift_height * k / steps, 0));
+      if (!arc) return Vec3(base + Vec3(0, rise * k / steps, 0));
       const Vec2 d = arc->At(static_cast<double>(k) / steps) - arc->At(0.0);
       return Vec3(base + Vec3(d.x(), d.y(), 0));
     };

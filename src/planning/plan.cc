@@ -16,6 +16,20 @@ Vec2 ToWorld(const Vec3& pose, const Vec2& p_B) {
   return Vec2(c * p_B.x() - s * p_B.y() + pose.x(), s * p_B.x() + c * p_B.y() + pose.y());
 }
 
+double LiftRise(const std::vector<Vec2>& vertices_W, const Vec2& grasp_W, const Vec2& com_W, double weight,
+                double height, double hold_stiffness) {
+  // Gravity's moment about the grasp, counter-clockwise positive, turns the held
+  // object by moment / stiffness.
+  const double turn = -(com_W.x() - grasp_W.x()) * weight / hold_stiffness;
+  const double c = std::cos(turn), s = std::sin(turn);
+  double lowest = INFINITY;
+  for (const Vec2& v : vertices_W) {
+    const Vec2 d = v - grasp_W;
+    lowest = std::min({lowest, v.y(), grasp_W.y() + s * d.x() + c * d.y()});
+  }
+  return height - lowest;
+}
+
 void ValidateProblem(const PlanningProblem& p) {
   if (!(std::isfinite(p.gripper.delta) && p.gripper.delta > 0)) {
     char value[32];
@@ -26,6 +40,7 @@ void ValidateProblem(const PlanningProblem& p) {
     ThrowInvalidData("finger radius must be >= 0 m");
   }
   if (!(p.gripper.max_grip_force > 0)) ThrowInvalidData("max grip force must be > 0 N");
+  if (!(p.gripper.hold_stiffness > 0)) ThrowInvalidData("hold stiffness must be > 0 N m/rad");
   if (!(std::isfinite(p.mu_ground) && p.mu_ground >= 0)) ThrowInvalidData("ground friction must be >= 0");
   if (!(std::isfinite(p.mu_finger) && p.mu_finger >= 0)) ThrowInvalidData("finger friction must be >= 0");
   if (!(std::isfinite(p.gravity) && p.gravity > 0)) ThrowInvalidData("gravity must be > 0");

@@ -167,6 +167,9 @@ expect 65 "max-grip-force" -- plan data/objects/beverage_container.yaml --delta 
 expect 65 "tip-clearance" -- plan data/objects/beverage_container.yaml --delta 0.059 --tip-clearance -0.001
 expect 65 "tip-clearance" -- plan data/objects/beverage_container.yaml --delta 0.059 --tip-clearance nan
 expect 65 "lift-height" -- plan data/objects/beverage_container.yaml --delta 0.059 --lift-height 0.001
+expect 65 "hold-stiffness" -- plan data/objects/beverage_container.yaml --delta 0.059 --hold-stiffness 0
+expect 65 "hold-stiffness" -- plan data/objects/beverage_container.yaml --delta 0.059 --hold-stiffness nan
+expect 0 "" -- plan data/objects/beverage_container.yaml --delta 0.059 --surface rubber --hold-stiffness inf -o "$tmp/rigid_hold.json"
 expect 0 "" -- plan data/objects/milk_carton.yaml --delta 0.0705 --surface rubber --tip-clearance 0 -o "$tmp/milk_touching.json"
 expect 0 "" -- plan data/objects/milk_carton.yaml --delta 0.0705 --surface rubber -o "$tmp/milk_standoff.json"
 # The standoff plan lists one finger at most tip waypoints, the touching plan both at every one.

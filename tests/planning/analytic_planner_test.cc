@@ -16,6 +16,8 @@
 namespace tippick {
 namespace {
 
+using test::HeldHeights;
+using test::LowestHeld;
 using test::MakeObject;
 using test::LiftGripForce;
 using test::MakeProblem;
@@ -52,11 +54,14 @@ TEST_CASE("the beverage container: tip, regrasp, lift; dense and verified", "[pl
     CHECK(std::abs(b.object_pose.z() - a.object_pose.z()) <= M_PI / 180 + 1e-12);
     for (int f = 0; f < 2; ++f) CHECK((b.fingers[f] - a.fingers[f]).norm() <= 0.002 + 1e-12);
   }
-  // Ends lifted by the default 20 mm: lowest vertex at 0.020 m.
+  // Ends lifted by the default 20 mm: the lowest vertex 0.020 m up once the container,
+  // held across its narrow end, turns in the hold by gravity's moment over the
+  // default 2 N m/rad; higher as held.
   const Waypoint& last = plan.waypoints.back();
-  double lowest = INFINITY;
-  for (const Vec2& v : plan.polygon) lowest = std::min(lowest, ToWorld(last.object_pose, v).y());
-  CHECK(lowest == Approx(0.020).margin(1e-9));
+  const Vec2 grasp = 0.5 * (last.fingers[0] + last.fingers[1]);
+  const HeldHeights lowest = LowestHeld(plan, last.object_pose, grasp, GripperSpec{}.hold_stiffness);
+  CHECK(lowest.turned == Approx(0.020).margin(1e-9));
+  CHECK(lowest.held > 0.020 + 0.002);
   // Tipping about a pole on the pivot: the pivot vertex stays put while it tips.
   for (const Waypoint& w : plan.waypoints) {
     const PlanStep& step = plan.steps[static_cast<std::size_t>(w.step)];
@@ -64,6 +69,36 @@ TEST_CASE("the beverage container: tip, regrasp, lift; dense and verified", "[pl
     const Vec2 pivot = ToWorld(w.object_pose, plan.polygon[static_cast<std::size_t>(step.pivot)]);
     CHECK((pivot - step.pole).norm() < 1e-9);
   }
+}
+
+TEST_CASE("a rigid hold lifts the container by exactly the lift height", "[planner]") {
+  PlanningProblem problem = MakeProblem(Container(), 0.06);
+  problem.gripper.hold_stiffness = INFINITY;
+  const Plan plan = PlanAnalytic(problem);
+  REQUIRE(plan.status == "solved");
+  const Waypoint& last = plan.waypoints.back();
+  const HeldHeights lowest = LowestHeld(plan, last.object_pose, 0.5 * (last.fingers[0] + last.fingers[1]), INFINITY);
+  CHECK(lowest.held == Approx(0.020).margin(1e-9));
+  CHECK(lowest.turned == lowest.held);
+}
+
+// A bar of length L lying level, held at its left end with its CoM at its middle:
+// gravity's moment W L / 2 turns it clockwise by W L / (2 K), which lowers the far
+// end by L sin(W L / (2 K)).
+TEST_CASE("LiftRise: a bar held at one end rises by the lift height plus its far end's sag", "[planner]") {
+  const double L = 0.2, W = 2.0, K = 2.0, h = 0.02;
+  const std::vector<Vec2> bar{{0.0, 0.0}, {L, 0.0}, {L, 0.01}, {0.0, 0.01}};
+  const Vec2 grasp(0.0, 0.005), com(L / 2, 0.005);
+  // The far bottom corner, (L, -0.005) from the grasp, turned clockwise by a.
+  const double a = W * L / (2 * K);
+  CHECK(LiftRise(bar, grasp, com, W, h, K) == Approx(h + L * std::sin(a) + 0.005 * std::cos(a) - 0.005).margin(1e-15));
+  CHECK(LiftRise(bar, grasp, com, W, h, INFINITY) == Approx(h).margin(1e-15));
+  // Held at the CoM: no moment, no sag; raised from 30 mm up it rises by h - 0.03.
+  std::vector<Vec2> up = bar;
+  for (Vec2& v : up) v.y() += 0.03;
+  CHECK(LiftRise(up, com + Vec2(0, 0.03), com + Vec2(0, 0.03), W, h, K) == Approx(h - 0.03).margin(1e-15));
+  // Mirrored (held at the right end): the same rise.
+  CHECK(LiftRise(bar, Vec2(L, 0.005), com, W, h, K) == Approx(LiftRise(bar, grasp, com, W, h, K)).margin(1e-15));
 }
 
 // Signed distance of a world point from the object at a waypoint: < 0 inside.

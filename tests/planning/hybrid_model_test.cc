@@ -1384,15 +1384,21 @@ TEST_CASE("lift: refused with the fingers on the sides, done with a finger under
   CHECK(lifted.grasp == s.grasp);
   const Vec3 up = model.Pose(lifted) - model.Pose(s);
   CHECK(up.x() == Approx(0).margin(1e-15));
-  CHECK(up.y() == Approx(options.lift_height).margin(1e-12));
   CHECK(up.z() == 0.0);
-  double lowest = INFINITY;
-  for (const Vec2& v : problem.object.polygon.vertices()) lowest = std::min(lowest, World(model.Pose(lifted), v).y());
-  CHECK(lowest == Approx(options.lift_height).margin(1e-12));
+  // Raised until the lowest vertex is lift_height up both as held and turned about
+  // the grasp by gravity's moment over the hold stiffness (LiftRise); the box is held
+  // off its CoM's vertical, so the turn decides.
+  const Waypoint& top = trace.waypoints.back();
+  CHECK(top.object_pose == model.Pose(lifted));
+  const test::HeldHeights lowest = test::LowestHeld(PlanOf(problem, trace), top.object_pose,
+                                                    0.5 * (top.fingers[0] + top.fingers[1]),
+                                                    problem.gripper.hold_stiffness);
+  CHECK(std::min(lowest.held, lowest.turned) == Approx(options.lift_height).margin(1e-12));
+  CHECK(lowest.turned < lowest.held);
   // The lift's waypoints: straight up, no ground contact, at most max_travel apart.
   REQUIRE(trace.waypoints.size() > first_lift);
   CHECK(trace.steps.back().kind == "lift");
-  CHECK(trace.waypoints.size() - first_lift >= static_cast<std::size_t>(std::ceil(options.lift_height / options.max_travel)));
+  CHECK(trace.waypoints.size() - first_lift >= static_cast<std::size_t>(std::ceil(up.y() / options.max_travel)));
   for (std::size_t k = first_lift; k < trace.waypoints.size(); ++k) {
     const Waypoint& w = trace.waypoints[k];
     CHECK(w.object_pose.x() == Approx(model.Pose(s).x()).margin(1e-15));

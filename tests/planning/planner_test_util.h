@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 #include "tippick/geometry/object_model.h"
 #include "tippick/mechanics/grip_force.h"
 #include "tippick/planning/plan.h"
@@ -47,6 +49,25 @@ inline double LiftGripForce(const Plan& plan) {
                                                  ToWorld(w.object_pose, plan.com), plan.gravity));
   }
   return worst;
+}
+
+/// The lowest vertex height of a held object at `pose`, m: as held, and turned about
+/// the grasp point by gravity's moment there over `stiffness` (by Eigen's rotation, not
+/// LiftRise's own sums).
+struct HeldHeights {
+  double held = INFINITY;
+  double turned = INFINITY;
+};
+inline HeldHeights LowestHeld(const Plan& plan, const Vec3& pose, const Vec2& grasp_W, double stiffness) {
+  const Vec2 com_W = ToWorld(pose, plan.com);
+  const Eigen::Rotation2Dd turn((grasp_W.x() - com_W.x()) * plan.mass * plan.gravity / stiffness);
+  HeldHeights out;
+  for (const Vec2& v : plan.polygon) {
+    const Vec2 p = ToWorld(pose, v);
+    out.held = std::min(out.held, p.y());
+    out.turned = std::min(out.turned, (grasp_W + turn * (p - grasp_W)).y());
+  }
+  return out;
 }
 
 }  // namespace tippick::test

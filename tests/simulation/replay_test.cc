@@ -103,8 +103,12 @@ TEST_CASE("noise-free verified picks and places of bundled objects succeed", "[s
 TEST_CASE("a cap lift needs a mount that resists turning: the finger springs alone let it sag", "[simulation]") {
   // The water bottle hangs 100 mm beyond the fingers on its cap. The two 3 kN/m finger
   // springs, 48.4 mm apart, alone resist the gripper turning with 3.5 N m/rad; the
-  // default mount with 7.5 (docs/simulation.md).
-  const Plan plan = BundledPlan("water_bottle", 0.0405, "carpet");
+  // default mount with 7.5 (docs/simulation.md). Planned for a rigid hold, so that
+  // the lift raises the bottle by only 20 mm.
+  PlanningProblem problem = test::BundledProblem("water_bottle", 0.0405, "carpet");
+  problem.gripper.hold_stiffness = INFINITY;
+  const Plan plan = PlanAnalytic(problem);
+  REQUIRE(plan.status == "solved");
   RequireSuccess(SimulatePlan(plan));
   SimulationSettings springs_alone;
   springs_alone.mount_rotation_stiffness = 0.0;
@@ -112,6 +116,36 @@ TEST_CASE("a cap lift needs a mount that resists turning: the finger springs alo
   CHECK_FALSE(sagged.success);
   CHECK(sagged.reason == FailureReason::kSlippedOutOfGrasp);
   CHECK(sagged.final_height < springs_alone.min_final_height);
+}
+
+TEST_CASE("a lift far from the CoM rises by the hold's sag: ompl:KPIECE1's aluminium bar", "[simulation]") {
+  // ompl:KPIECE1 (seed 1) tips the 237 mm bar to 77 degrees by its top end and lifts
+  // it there, 105 mm beyond the CoM: the fingers, 25.5 mm apart on its 25.4 mm faces,
+  // need 27 N between them, and the bar turns 0.075 rad in the hold. Planned for a
+  // rigid hold, the 20 mm lift leaves its far end 3.3 mm up; planned for the default
+  // 2 N m/rad, the lift allows for the turn.
+  double heights[2] = {0, 0};
+  for (int rigid = 0; rigid < 2; ++rigid) {
+    PlanningProblem problem = test::BundledProblem("aluminium_8020", 0.0255, "rubber");
+    if (rigid) problem.gripper.hold_stiffness = INFINITY;
+    OmplPlannerOptions options;
+    options.planner = "KPIECE1";
+    options.seed = 1;
+    options.time_limit = 20.0;
+    const Plan plan = PlanOmpl(problem, options);
+    REQUIRE(plan.status == "solved");
+    const SimulationResult r = SimulatePlan(plan);
+    heights[rigid] = r.final_height;
+    if (rigid) {
+      CHECK_FALSE(r.success);
+      CHECK(r.reason == FailureReason::kSlippedOutOfGrasp);
+      CHECK(r.final_height < SimulationSettings{}.min_final_height);
+    } else {
+      RequireSuccess(r);
+    }
+    CHECK(r.max_grasp_slip < SimulationSettings{}.grasp_slip_limit);  // held, not slipping
+  }
+  CHECK(heights[0] > heights[1] + 0.015);
 }
 
 TEST_CASE("cartons on a chord: fingers that only slide drag their faces and wedge them; fingers fixed to the gripper tip them",

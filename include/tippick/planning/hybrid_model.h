@@ -29,7 +29,7 @@ struct State {
   double x = 0.0;        ///< world x of the pivot vertex, m
   double u = 0.0;        ///< finger 1's arc length along the boundary from vertex 0, m, in [0, perimeter)
   int grasp = kNoGrasp;  ///< finger 2 = solution `grasp` of |C(u') - C(u)| = delta in boundary order after u
-  int pivot = 0;         ///< the vertex on the ground (y = 0); pivot + n once lifted (pose raised by lift_height)
+  int pivot = 0;         ///< the vertex on the ground (y = 0); pivot + n once lifted (pose raised by LiftRise)
 };
 
 /// The atomic operations. Parameters a, b lie in [-1, 1].
@@ -38,7 +38,7 @@ enum class Action {
   kTip,           ///< rotate object and fingers about the ground pivot by a * max_tip (a > 0: CCW)
   kRegraspAbout1, ///< finger 2 swings about finger 1 to the next boundary point, direction sign(a)
   kRegraspAbout2, ///< finger 1 swings about finger 2 likewise
-  kLift,          ///< translate up by lift_height
+  kLift,          ///< translate up until the object clears the ground by lift_height (LiftRise)
 };
 inline constexpr int kActionCount = 5;
 const char* ToString(Action action);
@@ -54,7 +54,7 @@ struct ModelOptions {
   double max_tip = 0.35;          ///< rad, the largest tip of one operation (~20 degrees)
   double max_rotation = 0.017453292519943295;  ///< per recorded waypoint, rad (1 degree)
   double max_travel = 0.002;      ///< per recorded waypoint, m
-  double lift_height = 0.020;     ///< lowest vertex height after the lift, m (as the analytic planner's)
+  double lift_height = 0.020;     ///< lowest vertex height after the lift, m, also turned in the hold (as the analytic planner's)
   /// The finger under the object at the lift: its normal within this fraction of
   /// its friction cone's half-angle from the vertical (1: anywhere in the cone, as
   /// the analytic planner's second pass; tips also stop at half of it).

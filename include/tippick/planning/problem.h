@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "tippick/geometry/object_model.h"
 #include "tippick/kinematics/dd_arm.h"
@@ -24,7 +25,22 @@ struct GripperSpec {
   /// it, both fingers with friction (MinimumNormalForce, mechanics/grip_force.h), needs
   /// at most this. +infinity: no bound (the default).
   double max_grip_force = std::numeric_limits<double>::infinity();
+  /// How stiffly the gripper and arm resist the held object's turn, N m/rad (> 0).
+  /// Fingers that cannot close hold a cantilevered object by the squeeze their own
+  /// give produces, so the object turns in the hold under gravity's moment; the lift
+  /// raises it far enough to clear the ground even turned by that moment over this
+  /// stiffness (LiftRise). The default is below every hold of the Table I plans in
+  /// simulation (1.3-3.6 N m/rad, docs/planner.md); +infinity: a rigid hold.
+  double hold_stiffness = 2.0;
 };
+
+/// How far a lift must raise a held object, m: so that its lowest vertex ends at least
+/// `height` above the ground both as held and turned about the grasp (the midpoint
+/// of the finger contacts) by gravity's moment there over `hold_stiffness`. Vertices
+/// and points in the world frame before the lift; `weight` in N. Negative when the
+/// object is already higher.
+double LiftRise(const std::vector<Vec2>& vertices_W, const Vec2& grasp_W, const Vec2& com_W, double weight,
+                double height, double hold_stiffness);
 
 /// A planning query.
 struct PlanningProblem {
@@ -57,8 +73,8 @@ Plan PlanSkeleton(const PlanningProblem& problem, const std::string& planner, st
 struct AnalyticPlannerOptions {
   double max_rotation = 0.017453292519943295;  ///< per waypoint, rad (1 degree)
   double max_travel = 0.002;                   ///< per waypoint, m, fingers and object
-  double lift_height = 0.020;                  ///< lowest vertex height after the lift, m (a compliant
-                                               ///< arm lets a cantilevered grasp sag 5-7 mm)
+  double lift_height = 0.020;                  ///< lowest vertex height after the lift, m, also with
+                                               ///< the object turned in the hold (LiftRise)
   bool try_ccw = true;                         ///< tip counter-clockwise (the paper's case)
   bool try_cw = true;                          ///< tip clockwise (its mirror)
   /// While tipping, the finger the object does not need stands this far off its face,
