@@ -54,7 +54,9 @@ struct ModelOptions {
   double max_tip = 0.35;          ///< rad, the largest tip of one operation (~20 degrees)
   double max_rotation = 0.017453292519943295;  ///< per recorded waypoint, rad (1 degree)
   double max_travel = 0.002;      ///< per recorded waypoint, m
-  double lift_height = 0.020;     ///< lowest vertex height after the lift, m, also turned in the hold (as the analytic planner's)
+  /// Lowest vertex height after the lift, m, also with the object turned in the hold
+  /// (LiftRise, as the analytic planner's).
+  double lift_height = 0.020;
   /// The finger under the object at the lift: its normal within this fraction of
   /// its friction cone's half-angle from the vertical (1: anywhere in the cone, as
   /// the analytic planner's second pass; tips also stop at half of it).

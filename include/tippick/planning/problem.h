@@ -29,8 +29,9 @@ struct GripperSpec {
   /// Fingers that cannot close hold a cantilevered object by the squeeze their own
   /// give produces, so the object turns in the hold under gravity's moment; the lift
   /// raises it far enough to clear the ground even turned by that moment over this
-  /// stiffness (LiftRise). The default is below every hold of the Table I plans in
-  /// simulation (1.3-3.6 N m/rad, docs/planner.md); +infinity: a rigid hold.
+  /// stiffness (LiftRise). The default is below all but one of the simulated holds of
+  /// the Table I plans (2.1-10.9 N m/rad, one 1.3; docs/planner.md); +infinity: a
+  /// rigid hold.
   double hold_stiffness = 2.0;
 };
 
