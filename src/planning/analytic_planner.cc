@@ -324,11 +324,14 @@ class Procedure {
     return best;
   }
 
-  // Largest rotation about `center` that keeps every moving point within max_travel.
+  // Largest rotation about `center` that keeps every moving point within max_travel:
+  // the object's origin and the fingers where the waypoints have them (an idle finger
+  // standing off is farther from the pivot than its contact).
   double MaxIncrement(const Vec2& center) const {
     double radius = (pose_.head<2>() - center).norm();
     radius = std::max(radius, (FingerW(f1_, pose_) - center).norm());
     radius = std::max(radius, (FingerW(f2_, pose_) - center).norm());
+    if (holder_ >= 0 && turn_ != 0.0) radius = std::max(radius, (IdleAt(holder_, turn_, pose_) - center).norm());
     double phi = s_.options.max_rotation;
     if (radius > 0) phi = std::min(phi, s_.options.max_travel / radius);
     return phi;

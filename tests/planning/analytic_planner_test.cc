@@ -101,6 +101,28 @@ TEST_CASE("LiftRise: a bar held at one end rises by the lift height plus its far
   CHECK(LiftRise(bar, Vec2(L, 0.005), com, W, h, K) == Approx(LiftRise(bar, grasp, com, W, h, K)).margin(1e-15));
 }
 
+// The milk carton's tip stands finger 2 off (the gripper turned about finger 1), where
+// it is farther from the pivot than its contact: the increments keep that finger, too,
+// within 2 mm (it moved 2.028 mm per waypoint when only the contacts counted).
+TEST_CASE("an idle finger standing off moves at most 2 mm between waypoints", "[planner][standoff]") {
+  const SurfaceTable surfaces = BundledSurfaces();
+  const ObjectModel carton =
+      ReadObjectFile(std::string(TIPPICK_SOURCE_DATA_DIR) + "/objects/milk_carton.yaml", surfaces);
+  const Plan plan = PlanAnalytic(MakeProblem(carton, 0.0705, surfaces.at("rubber"), carton.mu_finger.value_or(0.5)));
+  REQUIRE(plan.status == "solved");
+  int standing_off = 0;
+  for (std::size_t k = 1; k < plan.waypoints.size(); ++k) {
+    const Waypoint& a = plan.waypoints[k - 1];
+    const Waypoint& b = plan.waypoints[k];
+    INFO("waypoint " << k);
+    CHECK(std::abs(b.object_pose.z() - a.object_pose.z()) <= M_PI / 180 + 1e-12);
+    CHECK((b.object_pose.head<2>() - a.object_pose.head<2>()).norm() <= 0.002 + 1e-12);
+    for (int f = 0; f < 2; ++f) CHECK((b.fingers[f] - a.fingers[f]).norm() <= 0.002 + 1e-12);
+    standing_off += plan.steps[static_cast<std::size_t>(b.step)].kind == "tip" && b.contacts.size() == 2;
+  }
+  CHECK(standing_off > 10);  // ground and one finger at these tip waypoints
+}
+
 // Signed distance of a world point from the object at a waypoint: < 0 inside.
 double DistanceFromObject(const Plan& plan, const Waypoint& w, const Vec2& p_W) {
   const Polygon polygon(plan.polygon);
