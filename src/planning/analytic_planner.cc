@@ -331,7 +331,7 @@ class Procedure {
     double radius = (pose_.head<2>() - center).norm();
     radius = std::max(radius, (FingerW(f1_, pose_) - center).norm());
     radius = std::max(radius, (FingerW(f2_, pose_) - center).norm());
-    if (holder_ >= 0 && turn_ != 0.0) radius = std::max(radius, (IdleAt(holder_, turn_, pose_) - center).norm());
+    if (IdleStandsOff()) radius = std::max(radius, (IdleAt(holder_, turn_, pose_) - center).norm());
     double phi = s_.options.max_rotation;
     if (radius > 0) phi = std::min(phi, s_.options.max_travel / radius);
     return phi;
@@ -540,6 +540,9 @@ class Procedure {
     return FingerBelowClearance(f, pose) ? -INFINITY : OneFingerMargin(f, pose);
   }
 
+  // The gripper is turned about a holding finger: the other, idle, stands off its face.
+  bool IdleStandsOff() const { return holder_ >= 0 && turn_ != 0.0; }
+
   // Where the idle finger stands at `pose` with the gripper turned by `turn` about the
   // holding finger.
   Vec2 IdleAt(int holder, double turn, const Vec3& pose) const {
@@ -603,7 +606,7 @@ class Procedure {
     bool touching[2] = {phase != Phase::kReleased,
                         phase == Phase::kApproach || phase == Phase::kTip || phase == Phase::kSwingEnd ||
                             phase == Phase::kLift};
-    if (phase == Phase::kTip && holder_ >= 0 && turn_ != 0.0) {  // the idle finger stands off
+    if (phase == Phase::kTip && IdleStandsOff()) {
       w.fingers[static_cast<std::size_t>(1 - holder_)] = IdleAt(holder_, turn_, pose_);
       touching[1 - holder_] = false;
     }
