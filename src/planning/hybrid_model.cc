@@ -283,9 +283,24 @@ struct Model::Impl {
   }
 
   double WithOneFinger(const std::vector<Contact>& ground, const BoundaryPoint& f, const Vec3& pose) const {
+    const Contact finger = FingerContact(f, pose, problem.mu_finger);
+    if (PushesWithGravity(ground, finger, pose)) return -INFINITY;
     std::vector<Contact> contacts = ground;
-    contacts.push_back(FingerContact(f, pose, problem.mu_finger));
+    contacts.push_back(finger);
     return Margin(contacts, pose);
+  }
+
+  // On one ground vertex, the finger's push turns the object about it the way gravity
+  // does (the CoM more than kBalance off the vertex): the friction the finger can pull
+  // with may balance it on paper, but falling, the object moves off the finger, which
+  // cannot pull it back (docs/planner.md, "Holds the search must not use").
+  bool PushesWithGravity(const std::vector<Contact>& ground, const Contact& finger, const Vec3& pose) const {
+    constexpr double kBalance = 1e-4;  // m
+    if (ground.size() != 1) return false;
+    const Vec2& pivot = ground[0].p_W;
+    const double lean = ToWorld(pose, com_B).x() - pivot.x();  // gravity turns the object by -sign(lean)
+    const double push = Cross(finger.p_W - pivot, finger.n_W);
+    return std::abs(lean) > kBalance && push * -lean > 0;
   }
 
   double TipMargin(const std::vector<Contact>& ground, const Fingers& f, const Vec3& pose) const {
@@ -296,14 +311,31 @@ struct Model::Impl {
     return std::abs(Wrap(Angle(Rotate(pose.z(), poly.InwardNormal(f.edge))) - kPi / 2));
   }
 
-  // `fraction` of the friction cone's half-angle bounds the under finger's tilt.
+  // The finger stays ContactInset from its face's ends also when it slides by `slide`
+  // along the face.
+  bool OnFaceAfter(const BoundaryPoint& b, double slide) const {
+    const double len = poly.EdgeLength(b.edge);
+    const double along = b.s - cumulative[static_cast<std::size_t>(b.edge)];
+    const double keep = ContactInset(len) + slide - 1e-12;
+    return along >= keep && len - along >= keep;
+  }
+
+  // `fraction` of the friction cone's half-angle bounds the under finger's tilt, as
+  // held and as turned in the hold (HoldTurn), and the turn, which rolls the object
+  // about the grasp, must leave both fingers on their faces.
   double LiftMargin(const Fingers& f, const Vec3& pose, double fraction) const {
     double best = -INFINITY;
     const double max_tilt = fraction * alpha + 1e-12;
+    const Vec2 grasp = 0.5 * (ToWorld(pose, f.f1.p_B) + ToWorld(pose, f.f2.p_B));
+    const double turn = HoldTurn(grasp, ToWorld(pose, com_B), problem.object.mass * problem.gravity,
+                                 problem.gripper.hold_stiffness);
+    const double slide = std::abs(turn) * 0.5 * problem.gripper.delta;
+    if (!OnFaceAfter(f.f1, slide) || !OnFaceAfter(f.f2, slide)) return -INFINITY;
+    const Vec3 turned(pose.x(), pose.y(), pose.z() + turn);
     for (int under = 0; under < 2; ++under) {
       const BoundaryPoint& a = under == 0 ? f.f1 : f.f2;
       const BoundaryPoint& b = under == 0 ? f.f2 : f.f1;
-      if (Tilt(a, pose) > max_tilt) continue;
+      if (Tilt(a, pose) > max_tilt || Tilt(a, turned) > max_tilt) continue;
       const Contact c_under = FingerContact(a, pose, problem.mu_finger), c_other = FingerContact(b, pose, 0.0);
       if (!GripWithin(c_under, c_other, problem.mu_finger, problem.object.mass, ToWorld(pose, com_B), problem.gravity,
                       problem.gripper.max_grip_force)) {
@@ -410,8 +442,9 @@ struct Model::Impl {
   }
 
   // --- the idle finger standing off while tipping (ModelOptions::tip_clearance) --------
-  // Only the recording: the search's states have both fingers on the object, and the
-  // ground and one finger certify every tip increment. The trace stands the finger
+  // The recording: the search's states have both fingers on the object, and the
+  // ground and one finger certify every tip increment (whose size allows for where
+  // the idle finger would stand, StandoffTurnsOf). The trace stands the finger
   // the object does not need off its face (standoff.h), as the analytic planner's
   // does: from the start of a tip (or the first increment that allows it) until the
   // holder gives out, an obstacle or the ground is in the idle finger's way, or a lift
@@ -463,21 +496,36 @@ struct Model::Impl {
     trace->turn = to;
   }
 
+  // The gripper's turn about finger `holder` (0, 1) that stands the other off its face
+  // (standoff.h), for both holders: a property of the grasp alone (found in the body
+  // frame; the ground is checked where a standoff is made), so that a tip's increments
+  // can allow for where the idle finger will be recorded whether or not a trace is
+  // kept. None for a holder without one, and for both with tip_clearance 0.
+  using StandoffTurns = std::array<std::optional<double>, 2>;
+  StandoffTurns StandoffTurnsOf(const Fingers& f) const {
+    StandoffTurns turns;
+    if (!(options.tip_clearance > 0)) return turns;
+    for (int holder = 0; holder < 2; ++holder) {
+      const BoundaryPoint& h = holder == 0 ? f.f1 : f.f2;
+      const BoundaryPoint& idle = holder == 0 ? f.f2 : f.f1;
+      turns[static_cast<std::size_t>(holder)] =
+          IdleTurn(poly, Vec3::Zero(), h.p_B, idle.p_B, poly.InwardNormal(idle.edge), problem.gripper.delta,
+                   options.tip_clearance, -INFINITY);
+    }
+    return turns;
+  }
+
   // With both fingers on the object at state s, before the increment to `next`: the
   // finger the object needs least stands off, where it can (the other holds it alone,
   // here and at `next`, with the larger margin).
-  void StandOff(Trace* trace, const State& s, const State& next, const Fingers& f) const {
+  void StandOff(Trace* trace, const State& s, const State& next, const Fingers& f, const StandoffTurns& turns) const {
     if (!(options.tip_clearance > 0) || trace->holder >= 0) return;
     const Vec3 pose = Pose(s), next_pose = Pose(next);
     const double m0 = std::min(HolderMargin(f, 0, pose), HolderMargin(f, 0, next_pose));
     const double m1 = std::min(HolderMargin(f, 1, pose), HolderMargin(f, 1, next_pose));
     if (!(std::max(m0, m1) >= -kMarginTol)) return;
     const int holder = m1 > m0 ? 1 : 0;
-    const BoundaryPoint& h = holder == 0 ? f.f1 : f.f2;
-    const BoundaryPoint& idle = holder == 0 ? f.f2 : f.f1;
-    const std::optional<double> turn =
-        IdleTurn(poly, pose, h.p_B, idle.p_B, poly.InwardNormal(idle.edge), problem.gripper.delta,
-                 options.tip_clearance, problem.gripper.finger_radius);
+    const std::optional<double>& turn = turns[static_cast<std::size_t>(holder)];
     if (!turn) return;
     const int steps = TurnSteps(0.0, *turn);
     for (int k = 1; k <= steps; ++k) {
@@ -620,11 +668,15 @@ struct Model::Impl {
     return true;
   }
 
-  // Largest rotation about pivot_W that keeps the object's origin and the fingers
-  // within max_travel.
-  double MaxIncrement(const Vec3& pose, const Vec2& pivot_W, const Vec2& f1_W, const Vec2& f2_W) const {
+  // Largest rotation about pivot_W that keeps the object's origin, the fingers and
+  // where either would stand off (`turns`) within max_travel.
+  double MaxIncrement(const Vec3& pose, const Vec2& pivot_W, const Fingers& f, const StandoffTurns& turns) const {
+    const std::array<Vec2, 2> fingers{ToWorld(pose, f.f1.p_B), ToWorld(pose, f.f2.p_B)};
     double radius = (pose.head<2>() - pivot_W).norm();
-    radius = std::max({radius, (f1_W - pivot_W).norm(), (f2_W - pivot_W).norm()});
+    for (std::size_t i = 0; i < 2; ++i) {
+      radius = std::max(radius, (fingers[i] - pivot_W).norm());
+      if (turns[i]) radius = std::max(radius, (IdleAt(fingers[i], fingers[1 - i], *turns[i]) - pivot_W).norm());
+    }
     double phi = options.max_rotation;
     if (radius > 0) phi = std::min(phi, options.max_travel / radius);
     return phi;
@@ -681,6 +733,7 @@ struct Model::Impl {
       cur.pivot = pivot;
       cur.x = vertices[static_cast<std::size_t>(pivot)].x();
     }
+    const StandoffTurns standoff_turns = StandoffTurnsOf(*f);
     // Lift guards: where a lift with the under finger's normal inside half its cone,
     // and inside the allowed fraction of it, first becomes possible.
     const double guard_fractions[2] = {0.5 * options.lift_cone_fraction, options.lift_cone_fraction};
@@ -693,8 +746,7 @@ struct Model::Impl {
       const Vec2 pivot_W(cur.x, 0.0);
       int landing = -1;
       const double to_switch = SwitchAngle(vertices, cur.pivot, dir, &landing);
-      double phi = std::min(total - turned,
-                            MaxIncrement(pose, pivot_W, ToWorld(pose, f->f1.p_B), ToWorld(pose, f->f2.p_B)));
+      double phi = std::min(total - turned, MaxIncrement(pose, pivot_W, *f, standoff_turns));
       const bool switching = to_switch <= phi;
       if (switching) phi = to_switch;
       State next = cur;
@@ -723,8 +775,12 @@ struct Model::Impl {
         const char* type = com_right ? "I" : "II";
         const char* direction = dir > 0 ? "ccw" : "cw";
         const PlanStep* last = trace->steps.empty() ? nullptr : &trace->steps.back();
-        if (!last || last->kind != "tip" || last->pivot != cur.pivot || last->direction != direction ||
-            last->type != type) {
+        // A standoff is recorded at `from`, in the step `from` is in: before a new
+        // step when only the type changes (the CoM crosses over the pivot on the way
+        // to `next`).
+        const bool same_tip = last && last->kind == "tip" && last->pivot == cur.pivot && last->direction == direction;
+        if (same_tip) StandOff(trace, from, next, *f, standoff_turns);
+        if (!same_tip || last->type != type) {
           PlanStep step;
           step.kind = "tip";
           step.type = type;
@@ -733,7 +789,7 @@ struct Model::Impl {
           step.pole = pivot_W;
           AddStep(trace, step);
         }
-        StandOff(trace, from, next, *f);
+        if (!same_tip) StandOff(trace, from, next, *f, standoff_turns);
         RecordTip(trace, next_pose, *f, trace->holder >= 0 ? HolderMargin(*f, trace->holder, next_pose) : margin);
       }
       turned += phi;

@@ -16,11 +16,14 @@ Vec2 ToWorld(const Vec3& pose, const Vec2& p_B) {
   return Vec2(c * p_B.x() - s * p_B.y() + pose.x(), s * p_B.x() + c * p_B.y() + pose.y());
 }
 
+double HoldTurn(const Vec2& grasp_W, const Vec2& com_W, double weight, double hold_stiffness) {
+  // Gravity's moment about the grasp, counter-clockwise positive, over the stiffness.
+  return -(com_W.x() - grasp_W.x()) * weight / hold_stiffness;
+}
+
 double LiftRise(const std::vector<Vec2>& vertices_W, const Vec2& grasp_W, const Vec2& com_W, double weight,
                 double height, double hold_stiffness) {
-  // Gravity's moment about the grasp, counter-clockwise positive, turns the held
-  // object by moment / stiffness.
-  const double turn = -(com_W.x() - grasp_W.x()) * weight / hold_stiffness;
+  const double turn = HoldTurn(grasp_W, com_W, weight, hold_stiffness);
   const double c = std::cos(turn), s = std::sin(turn);
   double lowest = INFINITY;
   for (const Vec2& v : vertices_W) {

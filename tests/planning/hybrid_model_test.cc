@@ -1331,24 +1331,49 @@ TEST_CASE("lift: refused with the fingers on the sides, done with a finger under
   }
   CHECK(model.Apply(s, Control{Action::kLift, 0, 0}).grasp == kBroken);
   // The fourth 20-degree tip ends where a lift first becomes possible (the tip's lift
-  // guard): at the first increment past 90 - 13.28 = 76.72 degrees. Increments are
-  // 1 degree (finger 1, sqrt(W^2 + y1^2) = 78 mm from the pivot, would allow 2 mm /
-  // 78 mm = 1.47 degrees), so at 77 degrees; the lift equilibrium above holds there
-  // (f2 = 1.76 m g, f1 = 0.78 m g, k = 0.13).
+  // guard): at the first increment past 90 - 13.28 = 76.72 degrees where the finger is
+  // also inside the cone with the box turned in the hold (HoldTurn). The box's CoM is
+  // 12.85 mm below the grasp midpoint (body frame), so at theta it is 12.85 mm
+  // sin(theta) right of it, and the hold turns the box by -12.85 mm sin(theta) m g / K
+  // (K = 2 N m/rad): -0.35 degrees at 77. Increments are 1 degree (finger 1,
+  // sqrt(W^2 + y1^2) = 78 mm from the pivot, would allow 2 mm / 78 mm = 1.47
+  // degrees), so at 77 degrees the turned finger is 13.35 degrees off, and the guard is
+  // at 78; the lift equilibrium above holds from 77 on (f2 = 1.76 m g there).
   const double cone = options.lift_cone_fraction * std::atan(problem.mu_finger);
   REQUIRE(options.max_travel / std::hypot(kW, y1) > options.max_rotation);
-  const double guard = 3 * step + std::ceil((kPi / 2 - cone - 3 * step) / options.max_rotation) * options.max_rotation;
-  REQUIRE(guard == Approx(77 * degree).margin(1e-12));
+  const double below = 0.5 * (y1 + y2) - 0.5 * kH;  // the CoM below the grasp midpoint
+  const auto hold_turn = [&](double theta) {
+    return -below * std::sin(theta) * kBoxMass * problem.gravity / problem.gripper.hold_stiffness;
+  };
+  const auto inside = [&](double theta) {
+    return kPi / 2 - theta <= cone && kPi / 2 - (theta + hold_turn(theta)) <= cone;
+  };
+  double guard = 3 * step;
+  while (!inside(guard)) guard += options.max_rotation;
+  REQUIRE(guard == Approx(78 * degree).margin(1e-12));
+  {
+    // A rigid hold does not turn: there the guard is at 77 degrees, the first increment
+    // past 76.72.
+    PlanningProblem rigid = problem;
+    rigid.gripper.hold_stiffness = INFINITY;
+    const Model held(rigid, options);
+    State t = Grasp(held, held.StartStates().front(), RightFace(y1), Vec2(0.0, y2));
+    for (int k = 1; k <= 4; ++k) t = held.Apply(t, Control{Action::kTip, step / options.max_tip, 0});
+    REQUIRE(t.grasp != kBroken);
+    CHECK(t.theta == Approx(77 * degree).margin(1e-12));
+    CHECK(held.Apply(t, Control{Action::kLift, 0, 0}).grasp != kBroken);
+  }
   s = model.Apply(s, Control{Action::kTip, step / options.max_tip, 0}, &trace);
   REQUIRE(s.grasp != kBroken);
   CHECK(s.theta == Approx(guard).margin(1e-12));
   CHECK(model.GoalDistance(s) == Approx(kPi / 2 - guard).margin(1e-12));
   REQUIRE(kPi / 2 - s.theta <= cone);
   {
-    State earlier = s;  // one increment before: the finger 14 degrees off, no lift
+    State earlier = s;  // one increment before: the finger 13 degrees off, 13.35 turned: no lift
     earlier.theta -= options.max_rotation;
     REQUIRE(model.IsValid(earlier));
-    CHECK(kPi / 2 - earlier.theta > cone);
+    CHECK(kPi / 2 - earlier.theta <= cone);
+    CHECK(kPi / 2 - (earlier.theta + hold_turn(earlier.theta)) > cone);
     CHECK(model.Apply(earlier, Control{Action::kLift, 0, 0}).grasp == kBroken);
   }
   {
@@ -1472,13 +1497,13 @@ TEST_CASE("a sequence of operations ending lifted is a plan the verifier accepts
   CHECK(s.u == Approx(RightFace(y1)).margin(1e-12));
   apply(Action::kTip, 15 * degree / options.max_tip);
   CHECK(s.theta == Approx(65 * degree).margin(1e-12));
-  // Asked for 15 degrees more, the tip ends at 77 where the lift becomes possible
-  // (see the lift test).
+  // Asked for 15 degrees more, the tip ends at 78 where the lift becomes possible, also
+  // with the box turned in the hold (see the lift test).
   apply(Action::kTip, 15 * degree / options.max_tip);
-  CHECK(s.theta == Approx(77 * degree).margin(1e-12));
+  CHECK(s.theta == Approx(78 * degree).margin(1e-12));
   apply(Action::kLift, 0);
   CHECK(model.IsLifted(s));
-  CHECK(s.theta == Approx(77 * degree).margin(1e-12));
+  CHECK(s.theta == Approx(78 * degree).margin(1e-12));
 
   CHECK(trace.regrasps == 4);
   CHECK(trace.min_margin >= -1e-9);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -10,7 +11,9 @@
 
 #include "simulation/simulation_test_util.h"
 #include "tippick/geometry/polygon.h"
+#include "tippick/io/plan_file.h"
 #include "tippick/planning/ompl_planner.h"
+#include "tippick/planning/verify.h"
 #include "tippick/simulation/monte_carlo.h"
 #include "tippick/simulation/physics.h"
 
@@ -28,13 +31,13 @@ void RequireSuccess(const SimulationResult& r) {
   CHECK(r.failure_time == -1.0);
 }
 
-// A verified plan of a bundled object by an OMPL planner, seed 1, with the hybrid
-// model's options `model`.
+// A verified plan of a bundled object by an OMPL planner, with the hybrid model's
+// options `model`.
 Plan OmplPlan(const std::string& planner, const std::string& object, double delta, const std::string& surface,
-              const std::string& task = "pick", const hybrid::ModelOptions& model = {}) {
+              const std::string& task = "pick", const hybrid::ModelOptions& model = {}, std::uint64_t seed = 1) {
   OmplPlannerOptions options;
   options.planner = planner;
-  options.seed = 1;
+  options.seed = seed;
   options.time_limit = 20.0;  // generous: the search stops at its first plan
   options.model = model;
   Plan plan = PlanOmpl(test::BundledProblem(object, delta, surface, task), options);
@@ -118,19 +121,20 @@ TEST_CASE("a cap lift needs a mount that resists turning: the finger springs alo
   CHECK(sagged.final_height < springs_alone.min_final_height);
 }
 
-TEST_CASE("a lift far from the CoM rises by the hold's sag: ompl:KPIECE1's aluminium bar", "[simulation]") {
-  // ompl:KPIECE1 (seed 1) tips the 237 mm bar to 77 degrees by its top end and lifts
-  // it there, 105 mm beyond the CoM: the fingers, 25.5 mm apart on its 25.4 mm faces,
-  // need 27 N between them, and the bar turns 0.075 rad in the hold. Planned for a
-  // rigid hold, the 20 mm lift leaves its far end 3.3 mm up; planned for the default
-  // 2 N m/rad, the lift allows for the turn.
+TEST_CASE("a lift far from the CoM rises by the hold's sag: ompl:KPIECE1's aluminium 8020", "[simulation]") {
+  // ompl:KPIECE1 (seed 5) tips the 237 mm bar and lifts it by one end, 103-105 mm
+  // beyond the CoM, both when it plans for a rigid hold (the bar at 77 degrees) and for
+  // the default 2 N m/rad (another plan, at 82 degrees). Planned rigid, the lift raises
+  // the bar 18 mm, and as the bar turns in the hold its far end ends 3.7 mm up; planned
+  // for the default, the lift allows for the turn, raises it 38.3 mm, and the bar ends
+  // 22.8 mm up.
   double heights[2] = {0, 0};
   for (int rigid = 0; rigid < 2; ++rigid) {
     PlanningProblem problem = test::BundledProblem("aluminium_8020", 0.0255, "rubber");
     if (rigid) problem.gripper.hold_stiffness = INFINITY;
     OmplPlannerOptions options;
     options.planner = "KPIECE1";
-    options.seed = 1;
+    options.seed = 5;
     options.time_limit = 20.0;
     const Plan plan = PlanOmpl(problem, options);
     REQUIRE(plan.status == "solved");
@@ -200,28 +204,27 @@ TEST_CASE("a regrasp lands finger 2 by a force guard: off by the pivot's slide, 
 }
 
 TEST_CASE("a place lets go away from the faces the fingers end on, not their last contacts'", "[simulation]") {
-  // ompl:KPIECE1's place of the 25 ml container on MDF (seed 1, searched without the
-  // swings' corner clearance) swings finger 1 about
-  // finger 2 from the left face over the top to the right one, where it stands off
-  // through the last tip and comes back onto the face only as the place ends. Backed
-  // off along its last listed contact's normal (the left face's), it would push the
-  // container 9.6 mm along the ground after the release.
-  const Plan plan = OmplPlan("KPIECE1", "beverage_container_25ml", 0.059, "mdf", "place", NoCornerClearance());
+  // ompl:KPIECE1's place of the container on rubber (seed 2, searched without the
+  // swings' corner clearance) swings finger 1 about finger 2 from one side face (edge 3)
+  // to the other (edge 1), where it stands off through the last tip and comes back onto
+  // the face only as the place ends. Backed off along its last listed contact's normal
+  // (edge 3's), it would push the container along the ground after the release.
+  const Plan plan = OmplPlan("KPIECE1", "beverage_container", 0.059, "rubber", "place", NoCornerClearance(), 2);
   const Waypoint& end = plan.waypoints.back();
-  const Vec2* last_normal = nullptr;
+  Vec2 last_normal_B = Vec2::Zero();
   for (const Waypoint& w : plan.waypoints) {
     for (const PlanContact& c : w.contacts) {
-      if (c.with == "finger1") last_normal = &c.normal;
+      if (c.with == "finger1") last_normal_B = Rotate(-w.object_pose.z(), c.normal);
     }
   }
-  REQUIRE(last_normal != nullptr);
-  // Finger 1 ends on the right face (outward normal +x at the rest pose, the taper
-  // tilting it 2.7 degrees down); its last listed contact faces the other way.
+  REQUIRE(last_normal_B.norm() > 0.5);
+  // Finger 1 ends on edge 1; its last listed contact faces the other way.
   const Polygon polygon(plan.polygon);
   const Vec2 f1_B = Rotate(-end.object_pose.z(), Vec2(end.fingers[0] - end.object_pose.head<2>()));
   REQUIRE(polygon.BoundaryDistance(f1_B) < 1e-6);
-  REQUIRE(f1_B.x() > 0.025);
-  REQUIRE(last_normal->x() > 0.9);  // inward +x: the left face
+  const Vec2 a = polygon.vertex(1), b = polygon.vertex(2);
+  REQUIRE(std::abs(Cross(b - a, f1_B - a)) / (b - a).norm() < 1e-6);  // on edge 1's line
+  REQUIRE(polygon.InwardNormal(1).dot(last_normal_B) < -0.8);
   std::vector<SimulationSample> trace;
   RequireSuccess(SimulatePlan(plan, {}, {}, &trace));
   // Both fingers end farther from the container than where the plan left them.
@@ -280,12 +283,12 @@ TEST_CASE("a regrasp swings the moving finger's centre about the staying finger'
   // finger centres can only go from its value where the swing leaves to its value
   // where it lands (point fingers delta apart have their centres a radius out along
   // their faces' normals, so the two differ when the faces do). ompl:PDST's place of the
-  // chip carton on MDF (seed 1) swings finger 1 about finger 2 from the face finger 2
-  // is on round to the next: 60.5 mm between the centres at the start, 64.6 mm at the
-  // landing (the plan searched without the swings' corner clearance). A radius
-  // displacement blended between the two faces instead shrinks
-  // mid-swing and asks the gripper to close to 58.5 mm.
-  const Plan plan = OmplPlan("PDST", "potato_chip_carton", 0.0605, "mdf", "place", NoCornerClearance());
+  // chip carton on MDF (seed 2, searched without the swings' corner clearance) swings
+  // finger 1 about finger 2 from one face to the next: the distance between the
+  // centres changes by 7.9 mm from the start to the landing. A radius displacement
+  // blended between the two faces instead shrinks mid-swing and asks the gripper to
+  // close.
+  const Plan plan = OmplPlan("PDST", "potato_chip_carton", 0.0605, "mdf", "place", NoCornerClearance(), 2);
   std::size_t swing = 0;
   while (swing < plan.steps.size() && !(plan.steps[swing].kind == "regrasp" && plan.steps[swing].about == "finger2"))
     ++swing;
@@ -335,12 +338,14 @@ double NearestCornerPass(const Plan& plan, double ends) {
 
 TEST_CASE("a regrasp swing keeps clear of the object's corners: one that grazes the rim catches it",
           "[simulation]") {
-  // ompl:KPIECE1's place of the 50 ml container on MDF (seed 1), planned without the
-  // hybrid model's corner clearance, swings finger 1 about finger 2 along the taper,
-  // its point 0.28 mm off the rim's corner: replayed, the finger catches the rim with
-  // 7 N and the container slides at the pivot. With the default 1 mm the search finds
-  // another plan, and it places the container.
-  const Plan grazing = OmplPlan("KPIECE1", "beverage_container_50ml", 0.059, "mdf", "place", NoCornerClearance());
+  // ompl:KPIECE1's place of the 50 ml container on MDF (seed 1), planned by an earlier
+  // hybrid model without the corner clearance (tests/data/plans/README.md), swings
+  // finger 1 about finger 2 along the taper, its point 0.28 mm off the rim's corner:
+  // replayed, the finger catches the rim and the container slides at the pivot. With
+  // the default 1 mm the search finds another plan, and it places the container.
+  const Plan grazing =
+      ReadPlanFile(std::string(TIPPICK_TEST_DATA_DIR) + "/plans/container_50ml_mdf_place_grazing.json");
+  REQUIRE(VerifyPlan(grazing).valid);
   CHECK(NearestCornerPass(grazing, 0.0015) < 0.0005);
   const SimulationResult caught = SimulatePlan(grazing);
   CHECK_FALSE(caught.success);

@@ -63,8 +63,9 @@ struct ModelOptions {
   double lift_cone_fraction = 1.0;
   /// While tipping, the finger the object does not need stands this far off its face,
   /// m, in the recorded plan (as AnalyticPlannerOptions::tip_clearance; 0 keeps both
-  /// on the object). Only the trace changes: the search's states, whose operations
-  /// the ground and one finger certify, stay the same.
+  /// on the object). The ground and one finger still certify every tip increment;
+  /// the increments also keep where the idle finger would stand within max_travel,
+  /// so the tips' increments, and with them the searches, depend on it.
   double tip_clearance = 0.0002;
   /// A regrasp's swing keeps the moving finger at least this far from every corner
   /// (vertex) of the object it passes, m; corners this near where the swing leaves or

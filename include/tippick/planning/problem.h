@@ -35,6 +35,12 @@ struct GripperSpec {
   double hold_stiffness = 2.0;
 };
 
+/// How far (rad, counter-clockwise positive) a held object turns in the hold: gravity's
+/// moment about the grasp (the midpoint of the finger contacts) over
+/// `hold_stiffness` (GripperSpec); 0 for a rigid hold. Points in the world frame,
+/// `weight` in N.
+double HoldTurn(const Vec2& grasp_W, const Vec2& com_W, double weight, double hold_stiffness);
+
 /// How far a lift must raise a held object, m: so that its lowest vertex ends at least
 /// `height` above the ground both as held and turned about the grasp (the midpoint
 /// of the finger contacts) by gravity's moment there over `hold_stiffness`. Vertices
