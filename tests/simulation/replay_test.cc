@@ -45,8 +45,8 @@ Plan OmplPlan(const std::string& planner, const std::string& object, double delt
   return plan;
 }
 
-// The hybrid model as it was before the swings' corner clearance (session 8's
-// searches, whose plans some tests below take apart).
+// The hybrid model without the swings' corner clearance: searches whose plans some
+// tests below take apart (their swings pass nearer the corners than the default).
 hybrid::ModelOptions NoCornerClearance() {
   hybrid::ModelOptions model;
   model.swing_clearance = 0.0;
