@@ -326,9 +326,8 @@ struct Model::Impl {
   double LiftMargin(const Fingers& f, const Vec3& pose, double fraction) const {
     double best = -INFINITY;
     const double max_tilt = fraction * alpha + 1e-12;
-    const Vec2 grasp = 0.5 * (ToWorld(pose, f.f1.p_B) + ToWorld(pose, f.f2.p_B));
-    const double turn = HoldTurn(grasp, ToWorld(pose, com_B), problem.object.mass * problem.gravity,
-                                 problem.gripper.hold_stiffness);
+    const Vec2 grasp = 0.5 * (ToWorld(pose, f.f1.p_B) + ToWorld(pose, f.f2.p_B)), com_W = ToWorld(pose, com_B);
+    const double turn = HoldTurn(grasp, com_W, problem.object.mass * problem.gravity, problem.gripper.hold_stiffness);
     const double slide = std::abs(turn) * 0.5 * problem.gripper.delta;
     if (!OnFaceAfter(f.f1, slide) || !OnFaceAfter(f.f2, slide)) return -INFINITY;
     const Vec3 turned(pose.x(), pose.y(), pose.z() + turn);
@@ -337,7 +336,7 @@ struct Model::Impl {
       const BoundaryPoint& b = under == 0 ? f.f2 : f.f1;
       if (Tilt(a, pose) > max_tilt || Tilt(a, turned) > max_tilt) continue;
       const Contact c_under = FingerContact(a, pose, problem.mu_finger), c_other = FingerContact(b, pose, 0.0);
-      if (!GripWithin(c_under, c_other, problem.mu_finger, problem.object.mass, ToWorld(pose, com_B), problem.gravity,
+      if (!GripWithin(c_under, c_other, problem.mu_finger, problem.object.mass, com_W, problem.gravity,
                       problem.gripper.max_grip_force)) {
         continue;
       }
