@@ -73,6 +73,29 @@ TEST_CASE("OMPL: every planner picks the beverage container with a verified plan
   }
 }
 
+TEST_CASE("OMPL: an idle finger standing off moves at most 2 mm between waypoints", "[ompl]") {
+  // ompl:KPIECE1's pick of the bundled container on masking tape (seed 1) tips it with
+  // the idle finger standing off, the gripper turned about the holder, so the idle
+  // finger is farther from the pivot than its contact. With the tip increments bounded
+  // at the contacts alone it moved 2.047 mm between two waypoints; CheckSolvedPlan
+  // holds every finger to 2 mm.
+  const SurfaceTable surfaces = BundledSurfaces();
+  const ObjectModel object =
+      ReadObjectFile(std::string(TIPPICK_SOURCE_DATA_DIR) + "/objects/beverage_container.yaml", surfaces);
+  PlanningProblem problem(object, GripperSpec{0.059, 0.004});
+  problem.mu_ground = surfaces.at("masking_tape");
+  if (object.mu_finger) problem.mu_finger = *object.mu_finger;
+  const Plan plan = PlanOmpl(problem, Options("KPIECE1", 1));
+  CheckSolvedPlan(plan, problem);
+  int standing_off = 0;  // tip waypoints listing one finger
+  for (const Waypoint& w : plan.waypoints) {
+    const int fingers = static_cast<int>(std::count_if(w.contacts.begin(), w.contacts.end(),
+                                                       [](const PlanContact& c) { return c.with != "ground"; }));
+    standing_off += plan.steps[static_cast<std::size_t>(w.step)].kind == "tip" && fingers == 1;
+  }
+  CHECK(standing_off > 10);
+}
+
 // The finger under the object at the end of the lift: its inward normal's angle from
 // the vertical (the smaller of the two fingers'), rad.
 double LiftTilt(const Plan& plan) {
