@@ -1129,6 +1129,44 @@ TEST_CASE("tip: a tip that needs the fingers to squeeze is refused", "[hybrid]")
   CHECK(CheckEquilibrium({ground, right, left}, kBoxMass, com).in_equilibrium);
 }
 
+// Both fingers on the box's right face, at (W, 10 mm) and (W, 40 mm) (delta 30 mm),
+// tip it CCW about v0. Their pushes, the inward normal (-1, 0) at height y, turn it
+// about v0 by +y f_n: CCW, against gravity until the CoM crosses over the pivot, at
+// atan(W / H) = 32.0 degrees, and with it after. Finger 1's friction along the face
+// (moment -W f_t, |f_t| <= 0.5 f_n) can still hold the box past the crossing by the LP
+// (10 mm < 0.5 W); the model refuses such holds (PushesWithGravity), so the tip ends
+// at its last increment before the CoM is 0.1 mm past the pivot (32.13 degrees).
+TEST_CASE("tip: a finger pushing the way gravity turns the box does not hold it", "[hybrid]") {
+  const double delta = 0.03, y1 = 0.01, y2 = 0.04;
+  const PlanningProblem problem = MakeProblem(Box(), delta);
+  const Model model(problem);
+  const State grasped = Grasp(model, model.StartStates().front(), RightFace(y1), Vec2(kW, y2));
+  State s = grasped;
+  for (int k = 0; k < 2; ++k) s = model.Apply(s, Control{Action::kTip, 1.0, 0});  // asks for 40 degrees
+  REQUIRE(s.grasp != kBroken);
+  // The CoM's lean from v0, (W/2) cos(theta) - (H/2) sin(theta) = R cos(theta + b),
+  // is -0.1 mm at theta_max; the tip ends at its last increment before that.
+  const double crossing = std::atan2(kW, kH), degree = kPi / 180;
+  REQUIRE(crossing == Approx(32.005 * degree).margin(1e-4));
+  const double r = std::hypot(kW / 2, kH / 2), b = std::atan2(kH / 2, kW / 2);
+  const double theta_max = std::acos(-1e-4 / r) - b;
+  CHECK(s.theta <= theta_max + 1e-12);
+  CHECK(s.theta > theta_max - degree);
+  CHECK(s.theta > crossing);
+  CHECK(model.Apply(s, Control{Action::kTip, 0.1, 0}).grasp == kBroken);  // no further
+  // At 33 degrees the LP alone holds the box with finger 1 and the ground.
+  const double phi = 33 * degree;
+  const Vec3 pose(0.0, 0.0, phi);  // v0, the pivot, at the origin
+  const Contact ground{Vec2(0.0, 0.0), Vec2(0.0, 1.0), problem.mu_ground};
+  const Contact finger1{World(pose, Vec2(kW, y1)), Rot(phi, Vec2(-1, 0)), problem.mu_finger};
+  const Vec2 com = World(pose, kBoxCom);
+  REQUIRE(com.x() < -1e-4);  // past the crossing
+  CHECK(CheckEquilibrium({ground, finger1}, kBoxMass, com).in_equilibrium);
+  State past = s;
+  past.theta = phi;
+  CHECK_FALSE(model.IsValid(past));
+}
+
 // ---------------------------------------------------------------------------------
 // 4. Regrasp
 
@@ -1453,6 +1491,40 @@ TEST_CASE("lift: refused with the fingers on the sides, done with a finger under
     CHECK(t.theta == Approx(4 * step).margin(1e-12));  // the guard at 82 degrees is beyond
     CHECK(strict.Apply(t, Control{Action::kLift, 0, 0}).grasp == kBroken);
   }
+}
+
+// The lift grasp of the test above moved up the faces: finger 1 at (W, 79.3 mm), 0.7 mm
+// below the top corner (ContactInset is 0.5 mm), finger 2 on the left face
+// sqrt(0.052^2 - W^2) = 14.3 mm lower. Held, the box turns in the hold by gravity's
+// moment about the grasp midpoint over K (HoldTurn), and the turn rolls the contacts
+// along their faces by turn x delta / 2. Tipped to 77 degrees, a rigid hold lifts it;
+// at the default 2 N m/rad the turn, 0.88 degrees, would roll finger 1 0.40 mm, into
+// the corner's inset, and the lift is refused.
+TEST_CASE("lift: a contact the hold's turn rolls into a corner's inset does not lift", "[hybrid]") {
+  const double delta = 0.052, y1 = 0.0793, y2 = y1 - std::sqrt(delta * delta - kW * kW);
+  PlanningProblem rigid = MakeProblem(Box(), delta);
+  rigid.gripper.hold_stiffness = INFINITY;
+  const PlanningProblem soft = MakeProblem(Box(), delta);
+  REQUIRE(soft.gripper.hold_stiffness == 2.0);
+  const Model held(rigid), turning(soft);
+  State s = Grasp(held, held.StartStates().front(), RightFace(y1), Vec2(0.0, y2));
+  // Tipped on past the lift guards to where the under finger is well inside its cone.
+  for (int k = 0; k < 8 && s.theta < 70 * kPi / 180; ++k) s = held.Apply(s, Control{Action::kTip, 1.0, 0});
+  REQUIRE(s.grasp != kBroken);
+  REQUIRE(held.LiftHolds(s, 1.0));
+  REQUIRE(held.LiftHolds(s, 0.5));  // within half the cone: the turn's tilt is not what refuses it
+  // The turn, by hand: the CoM is (W/2, H/2), the grasp midpoint (W/2, (y1 + y2) / 2).
+  const Vec3 pose = held.Pose(s);
+  const Vec2 grasp = World(pose, Vec2(kW / 2, 0.5 * (y1 + y2))), com = World(pose, kBoxCom);
+  const double turn = -(com.x() - grasp.x()) * kBoxMass * soft.gravity / soft.gripper.hold_stiffness;
+  const double roll = std::abs(turn) * delta / 2;
+  INFO("theta " << s.theta / kPi * 180 << " deg, turn " << turn << " rad, roll " << roll * 1000 << " mm");
+  REQUIRE(kH - y1 - roll < 0.0005);  // rolled into the inset
+  REQUIRE(kH - y1 > 0.0005);        // but not so held
+  // The under finger, on the left face (inward normal (1, 0)), stays inside its cone
+  // turned too: the face rule refuses the lift, not the tilt.
+  REQUIRE(std::abs(kPi / 2 - (s.theta + turn)) < std::atan(soft.mu_finger));
+  CHECK_FALSE(turning.LiftHolds(s, 1.0));
 }
 
 // ---------------------------------------------------------------------------------
