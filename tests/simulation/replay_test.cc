@@ -122,19 +122,19 @@ TEST_CASE("a cap lift needs a mount that resists turning: the finger springs alo
 }
 
 TEST_CASE("a lift far from the CoM rises by the hold's sag: ompl:KPIECE1's aluminium 8020", "[simulation]") {
-  // ompl:KPIECE1 (seed 5) tips the 237 mm bar and lifts it by one end, 103-105 mm
-  // beyond the CoM, both when it plans for a rigid hold (the bar at 77 degrees) and for
+  // ompl:KPIECE1 (seed 3) tips the 237 mm bar and lifts it by one end, 107-108 mm
+  // beyond the CoM, both when it plans for a rigid hold (the bar at -77 degrees) and for
   // the default 2 N m/rad (another plan, at 82 degrees). Planned rigid, the lift raises
   // the bar 18 mm, and as the bar turns in the hold its far end ends 3.7 mm up; planned
-  // for the default, the lift allows for the turn, raises it 38.3 mm, and the bar ends
-  // 22.8 mm up.
+  // for the default, the lift allows for the turn, raises it 38.9 mm, and the bar ends
+  // 23.9 mm up.
   double heights[2] = {0, 0};
   for (int rigid = 0; rigid < 2; ++rigid) {
     PlanningProblem problem = test::BundledProblem("aluminium_8020", 0.0255, "rubber");
     if (rigid) problem.gripper.hold_stiffness = INFINITY;
     OmplPlannerOptions options;
     options.planner = "KPIECE1";
-    options.seed = 5;
+    options.seed = 3;
     options.time_limit = 20.0;
     const Plan plan = PlanOmpl(problem, options);
     REQUIRE(plan.status == "solved");
@@ -149,6 +149,7 @@ TEST_CASE("a lift far from the CoM rises by the hold's sag: ompl:KPIECE1's alumi
     }
     CHECK(r.max_grasp_slip < SimulationSettings{}.grasp_slip_limit);  // held, not slipping
   }
+  INFO("final heights: default " << heights[0] << " m, rigid " << heights[1] << " m");
   CHECK(heights[0] > heights[1] + 0.015);
 }
 

@@ -10,7 +10,8 @@
 
 namespace tippick::test {
 
-/// The planning problem of a bundled object (data/benchmarks/table1.yaml deltas).
+/// The planning problem of a bundled object (data/benchmarks/table1.yaml deltas), as
+/// `tippick plan OBJECT --delta D --surface S` poses it.
 inline PlanningProblem BundledProblem(const std::string& object, double delta, const std::string& surface,
                                       const std::string& task = "pick") {
   const SurfaceTable surfaces = BundledSurfaces();
@@ -19,6 +20,7 @@ inline PlanningProblem BundledProblem(const std::string& object, double delta, c
   PlanningProblem problem(model, GripperSpec{delta, 0.004});
   problem.mu_ground = surfaces.at(surface);
   if (model.mu_finger) problem.mu_finger = *model.mu_finger;
+  problem.rest_edge = model.rest_edge.value_or(-1);  // as `tippick plan` and the suites
   problem.task = task;
   return problem;
 }
