@@ -150,6 +150,12 @@ struct Model::Impl {
     return Fingers{f1, modes[static_cast<std::size_t>(s.grasp)]};
   }
 
+  // The grasp: the midpoint of the finger contacts, world frame (where the hold turns
+  // the object, HoldTurn and LiftRise).
+  Vec2 GraspW(const Fingers& f, const Vec3& pose) const {
+    return 0.5 * (ToWorld(pose, f.f1.p_B) + ToWorld(pose, f.f2.p_B));
+  }
+
   Vec3 Pose(const State& s) const {
     const int v = s.pivot % n;
     const Vec2 p = Rotate(s.theta, poly.vertex(v));
@@ -210,7 +216,7 @@ struct Model::Impl {
     const std::optional<Fingers> f = FingersOf(s);
     const Vec3 pose = Pose(ground);
     if (!f) return options.lift_height;  // no grasp: the pivot's height, 0, is the lowest
-    const Vec2 grasp = 0.5 * (ToWorld(pose, f->f1.p_B) + ToWorld(pose, f->f2.p_B));
+    const Vec2 grasp = GraspW(*f, pose);
     return LiftRise(VerticesW(pose), grasp, ToWorld(pose, com_B), problem.object.mass * problem.gravity,
                     options.lift_height, problem.gripper.hold_stiffness);
   }
@@ -326,7 +332,7 @@ struct Model::Impl {
   double LiftMargin(const Fingers& f, const Vec3& pose, double fraction) const {
     double best = -INFINITY;
     const double max_tilt = fraction * alpha + 1e-12;
-    const Vec2 grasp = 0.5 * (ToWorld(pose, f.f1.p_B) + ToWorld(pose, f.f2.p_B)), com_W = ToWorld(pose, com_B);
+    const Vec2 grasp = GraspW(f, pose), com_W = ToWorld(pose, com_B);
     const double turn = HoldTurn(grasp, com_W, problem.object.mass * problem.gravity, problem.gripper.hold_stiffness);
     const double slide = std::abs(turn) * 0.5 * problem.gripper.delta;
     if (!OnFaceAfter(f.f1, slide) || !OnFaceAfter(f.f2, slide)) return -INFINITY;
