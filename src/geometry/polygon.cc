@@ -220,6 +220,30 @@ bool Polygon::ContainsStrictly(const Vec2& p, double tol) const {
   return inside && BoundaryFartherThan(p, tol);
 }
 
+AreaMoments ComputeAreaMoments(const Polygon& polygon) {
+  AreaMoments m;
+  const int n = polygon.size();
+  for (int i = 0; i < n; ++i) {
+    const Vec2& p = polygon.vertex(i);
+    const Vec2& q = polygon.vertex(i + 1);
+    const double c = p.x() * q.y() - q.x() * p.y();
+    m.a += c / 2;
+    m.sx += c * (p.x() + q.x()) / 6;
+    m.sy += c * (p.y() + q.y()) / 6;
+    m.sxx += c * (p.x() * p.x() + p.x() * q.x() + q.x() * q.x()) / 12;
+    m.syy += c * (p.y() * p.y() + p.y() * q.y() + q.y() * q.y()) / 12;
+    m.sxy += c * (p.x() * q.y() + 2 * p.x() * p.y() + 2 * q.x() * q.y() + q.x() * p.y()) / 24;
+  }
+  return m;
+}
+
+double PlateInertia(const Polygon& polygon, const Vec2& com, double mass) {
+  const AreaMoments m = ComputeAreaMoments(polygon);
+  // The polar moment about com: the integral of |p - com|^2.
+  const double polar = m.sxx + m.syy - 2 * (com.x() * m.sx + com.y() * m.sy) + com.squaredNorm() * m.a;
+  return mass / m.a * polar;
+}
+
 double Polygon::Diameter() const {
   double best = 0.0;
   for (std::size_t i = 0; i < vertices_.size(); ++i)

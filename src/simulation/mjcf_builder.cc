@@ -47,20 +47,9 @@ std::vector<std::vector<Vec2>> ConvexPieces(const Polygon& polygon) { return Con
 
 std::array<double, 6> PrismInertia(const Polygon& polygon, const Vec2& com, double mass,
                                    double thickness) {
-  // Area moments of the CCW polygon about the body origin (Green's theorem).
-  double a = 0, sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
-  const int n = polygon.size();
-  for (int i = 0; i < n; ++i) {
-    const Vec2& p = polygon.vertex(i);
-    const Vec2& q = polygon.vertex(i + 1);
-    const double c = p.x() * q.y() - q.x() * p.y();
-    a += c / 2;
-    sx += c * (p.x() + q.x()) / 6;
-    sy += c * (p.y() + q.y()) / 6;
-    sxx += c * (p.x() * p.x() + p.x() * q.x() + q.x() * q.x()) / 12;
-    syy += c * (p.y() * p.y() + p.y() * q.y() + q.y() * q.y()) / 12;
-    sxy += c * (p.x() * q.y() + 2 * p.x() * p.y() + 2 * q.x() * q.y() + q.x() * p.y()) / 24;
-  }
+  // Area moments of the CCW polygon about the body origin.
+  const AreaMoments m = ComputeAreaMoments(polygon);
+  const double a = m.a, sx = m.sx, sy = m.sy, sxx = m.sxx, syy = m.syy, sxy = m.sxy;
   // The same moments about the CoM.
   const double cxx = sxx - 2 * com.x() * sx + com.x() * com.x() * a;
   const double cyy = syy - 2 * com.y() * sy + com.y() * com.y() * a;

@@ -62,6 +62,17 @@ class Polygon {
   double max_abs_ = 0.0;
 };
 
+/// The polygon's area moments about the origin of its frame (Green's theorem): the
+/// integrals over its area of 1, x, y, x^2, y^2 and x y.
+struct AreaMoments {
+  double a = 0, sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
+};
+AreaMoments ComputeAreaMoments(const Polygon& polygon);
+
+/// The moment of inertia (kg m^2) about the axis normal to the plane through `com` of
+/// a uniform plate of the polygon's shape and mass `mass`.
+double PlateInertia(const Polygon& polygon, const Vec2& com, double mass);
+
 /// Convex hull of a point set, CCW, without collinear points. Uses CGAL.
 std::vector<Vec2> ConvexHull(const std::vector<Vec2>& points);
 
