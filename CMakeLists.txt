@@ -53,6 +53,7 @@ add_library(tippick SHARED
   src/planning/plan.cc
   src/planning/robustness.cc
   src/planning/standoff.cc
+  src/planning/timing.cc
   src/planning/analytic_planner.cc
   src/planning/verify.cc
   src/planning/collision.cc
@@ -171,6 +172,7 @@ if(TIPPICK_BUILD_TESTS)
     tests/planning/collision_test.cc
     tests/planning/hybrid_model_test.cc
     tests/planning/ompl_planner_test.cc
+    tests/planning/timing_test.cc
     tests/io/scene_file_test.cc
     tests/io/svg_render_test.cc
     tests/simulation/calibration_test.cc

@@ -37,6 +37,7 @@
 #include "tippick/mechanics/equilibrium.h"
 #include "planning/quasistatic.h"
 #include "planning/standoff.h"
+#include "planning/timing.h"
 #include "planning/number_text.h"
 #include "tippick/planning/robustness.h"
 #include "tippick/planning/verify.h"
@@ -234,11 +235,15 @@ class Procedure {
     return OneFingerMargin(f1, pose) >= -kMarginTol || OneFingerMargin(f2, pose) >= -kMarginTol;
   }
 
-  bool RegraspHolds(const Vec3& pose, const Finger& f1) { return OneFingerMargin(f1, pose) >= -kMarginTol; }
+  // On less of the ground's friction (kRegraspFrictionShare): the regrasp waits on it.
+  bool RegraspHolds(const Vec3& pose, const Finger& f1) {
+    return OneFingerMargin(f1, pose, kRegraspFrictionShare) >= -kMarginTol;
+  }
 
-  // The equilibrium margin of the ground and finger f alone, with friction, at `pose`.
-  double OneFingerMargin(const Finger& f, const Vec3& pose) {
-    std::vector<Contact> contacts = GroundContacts(pose);
+  // The equilibrium margin of the ground, its friction scaled by `share`, and finger f
+  // alone, with friction, at `pose`.
+  double OneFingerMargin(const Finger& f, const Vec3& pose, double share = 1.0) {
+    std::vector<Contact> contacts = FrictionScaled(GroundContacts(pose), share);
     contacts.push_back(FingerContact(f, pose, s_.mu_finger));
     return CheckEquilibrium(contacts, s_.mass, ToWorld(pose, s_.com_B), s_.gravity).margin;
   }
@@ -247,13 +252,21 @@ class Procedure {
     const double tilt = std::abs(Wrap(Angle(NormalW(f1, pose)) - kPi / 2));
     if (tilt > c_.lift_tilt + 1e-12) return false;
     const double mu2 = c_.squeeze_free ? 0.0 : s_.mu_finger;
-    const Contact under = FingerContact(f1, pose, s_.mu_finger), other = FingerContact(f2, pose, mu2);
-    if (!Holds({under, other}, pose)) return false;
-    if (c_.squeeze_free) {
-      for (const Contact& aside : LiftPushesAside(other)) {
-        if (!Holds({under, aside}, pose)) return false;
+    // The hold as held and as the hold's give swings it when the ground lets go
+    // (kHoldOvershoot).
+    const Vec2 grasp = 0.5 * (FingerW(f1, pose) + FingerW(f2, pose));
+    const double turn = HoldTurn(grasp, ToWorld(pose, s_.com_B), s_.mass * s_.gravity, s_.hold_stiffness);
+    for (const Vec3& at : {pose, SwungPose(pose, turn)}) {
+      const Contact under = FingerContact(f1, at, s_.mu_finger), other = FingerContact(f2, at, mu2);
+      if (!Holds({under, other}, at)) return false;
+      if (c_.squeeze_free) {
+        for (const Contact& aside : LiftPushesAside(other)) {
+          if (!Holds({under, aside}, at)) return false;
+        }
       }
     }
+    // The force bound as planned (GripForceNeeded, robustness.h, prices the plan so).
+    const Contact under = FingerContact(f1, pose, s_.mu_finger), other = FingerContact(f2, pose, mu2);
     return GripWithin(under, other, s_.mu_finger, s_.mass, ToWorld(pose, s_.com_B), s_.gravity, s_.max_grip_force);
   }
 
@@ -553,7 +566,7 @@ class Procedure {
   std::optional<double> IdleTurn(int holder, const Vec3& pose) const {
     const Finger& h = holder == 0 ? f1_ : f2_;
     const Finger& idle = holder == 0 ? f2_ : f1_;
-    return quasistatic::IdleTurn(s_.polygon, pose, h.p_B, idle.p_B, s_.polygon.InwardNormal(idle.edge), s_.delta,
+    return quasistatic::IdleTurn(s_.polygon, pose, h.p_B, idle.p_B, idle.edge, s_.delta,
                                  s_.options.tip_clearance, s_.finger_radius);
   }
 
@@ -637,13 +650,7 @@ class Procedure {
     if (touching[1]) {
       w.contacts.push_back(PlanContact{"finger2", w.fingers[1], NormalW(f2_, pose_), s_.mu_finger});
     }
-    if (!waypoints.empty()) {
-      const Waypoint& p = waypoints.back();
-      const double rotation = std::abs(w.object_pose.z() - p.object_pose.z());
-      double travel = (w.object_pose.head<2>() - p.object_pose.head<2>()).norm();
-      for (int f = 0; f < 2; ++f) travel = std::max(travel, (w.fingers[f] - p.fingers[f]).norm());
-      w.t = p.t + std::max(rotation / kAngularSpeed, travel / kLinearSpeed);
-    }
+    if (!waypoints.empty()) w.t = waypoints.back().t + NominalDuration(waypoints.back(), w);
     waypoints.push_back(w);
   }
 
@@ -1159,6 +1166,7 @@ Plan PlanAnalytic(const PlanningProblem& problem, const AnalyticPlannerOptions& 
         candidate.steps = attempt.steps;
         candidate.waypoints = attempt.waypoints;
         if (problem.task == "place") ReverseIntoPlace(candidate);
+        SlowStopsNearBalance(&candidate);
         const VerifyReport report = VerifyPlan(candidate);
         if (!report.valid) return "plan failed verification: " + report.violation;
         // Collisions with the obstacles, and of the gripper's bar and shafts with the

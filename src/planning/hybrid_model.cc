@@ -26,6 +26,7 @@
 #include "tippick/mechanics/equilibrium.h"
 #include "planning/quasistatic.h"
 #include "planning/standoff.h"
+#include "planning/timing.h"
 
 namespace tippick::hybrid {
 namespace {
@@ -341,17 +342,25 @@ struct Model::Impl {
       const BoundaryPoint& a = under == 0 ? f.f1 : f.f2;
       const BoundaryPoint& b = under == 0 ? f.f2 : f.f1;
       if (Tilt(a, pose) > max_tilt || Tilt(a, turned) > max_tilt) continue;
-      const Contact c_under = FingerContact(a, pose, problem.mu_finger), c_other = FingerContact(b, pose, 0.0);
-      if (!GripWithin(c_under, c_other, problem.mu_finger, problem.object.mass, com_W, problem.gravity,
-                      problem.gripper.max_grip_force)) {
+      // The hold must hold as planned and as the hold's give turns it (a hold that the
+      // fingers' pushes alone carry, CoM between them, tips off one finger when the
+      // turn carries the CoM past it). The ground lets go of the object at once, so the
+      // turn swings to up to kHoldOvershoot times its static value.
+      // The force bound as planned (GripForceNeeded, robustness.h, prices the plan so).
+      if (!GripWithin(FingerContact(a, pose, problem.mu_finger), FingerContact(b, pose, 0.0), problem.mu_finger,
+                      problem.object.mass, com_W, problem.gravity, problem.gripper.max_grip_force)) {
         continue;
       }
-      // The push must hold with its contact a little to either side (quasistatic.h).
-      bool robust = true;
-      for (const Contact& aside : LiftPushesAside(c_other)) {
-        robust = robust && Margin({c_under, aside}, pose) >= -kMarginTol;
+      double margin = INFINITY;
+      for (const Vec3& at : {pose, SwungPose(pose, turn)}) {
+        const Contact c_under = FingerContact(a, at, problem.mu_finger), c_other = FingerContact(b, at, 0.0);
+        // The push must hold with its contact a little to either side (quasistatic.h).
+        for (const Contact& aside : LiftPushesAside(c_other)) {
+          if (Margin({c_under, aside}, at) < -kMarginTol) margin = -INFINITY;
+        }
+        margin = std::min(margin, Margin({c_under, c_other}, at));
       }
-      if (robust) best = std::max(best, Margin({c_under, c_other}, pose));
+      best = std::max(best, margin);
     }
     return best;
   }
@@ -429,13 +438,7 @@ struct Model::Impl {
       const Contact c = FingerContact(f.f2, pose, problem.mu_finger);
       w.contacts.push_back(PlanContact{"finger2", f2_W, c.n_W, c.mu});
     }
-    if (!trace->waypoints.empty()) {
-      const Waypoint& p = trace->waypoints.back();
-      const double rotation = std::abs(w.object_pose.z() - p.object_pose.z());
-      double travel = (w.object_pose.head<2>() - p.object_pose.head<2>()).norm();
-      for (int i = 0; i < 2; ++i) travel = std::max(travel, (w.fingers[i] - p.fingers[i]).norm());
-      w.t = p.t + std::max(rotation / kAngularSpeed, travel / kLinearSpeed);
-    }
+    if (!trace->waypoints.empty()) w.t = trace->waypoints.back().t + NominalDuration(trace->waypoints.back(), w);
     trace->min_margin = std::min(trace->min_margin, margin);
     trace->waypoints.push_back(w);
   }
@@ -514,7 +517,7 @@ struct Model::Impl {
       const BoundaryPoint& h = holder == 0 ? f.f1 : f.f2;
       const BoundaryPoint& idle = holder == 0 ? f.f2 : f.f1;
       turns[static_cast<std::size_t>(holder)] =
-          IdleTurn(poly, Vec3::Zero(), h.p_B, idle.p_B, poly.InwardNormal(idle.edge), problem.gripper.delta,
+          IdleTurn(poly, Vec3::Zero(), h.p_B, idle.p_B, idle.edge, problem.gripper.delta,
                    options.tip_clearance, -INFINITY);
     }
     return turns;
@@ -874,7 +877,8 @@ struct Model::Impl {
     const BoundaryPoint& move = about_finger1 ? f->f2 : f->f1;
     const Vec3 pose = Pose(s);
     const std::vector<Contact> ground = GroundContacts(VerticesW(pose));
-    const double hold = WithOneFinger(ground, stay, pose);  // while the other finger is off
+    // While the other finger is off, on less of the ground's friction (kRegraspFrictionShare).
+    const double hold = WithOneFinger(FrictionScaled(ground, kRegraspFrictionShare), stay, pose);
     if (hold < -kMarginTol) return Broken(s);
     const std::optional<Landing> landing = SwingTarget(stay, move, c.a >= 0 ? 1.0 : -1.0);
     if (!landing) return Broken(s);

@@ -19,6 +19,7 @@
 
 #include "ompl_hybrid.h"
 #include "planning/number_text.h"
+#include "planning/timing.h"
 
 #include <algorithm>
 #include <optional>
@@ -398,9 +399,10 @@ std::string HybridSetup::ToPlan(const oc::PathControl& path, bool simplify, Plan
   // PDST takes two states within float epsilon of each other for one
   // (findDurationAndAncestor), so its path may join motions at states a few nm apart
   // that the operations from the start do not reproduce; a regrasp then lands from one
-  // and fails from the other by rounding. Where an operation fails from the replayed
-  // state and the path's own state there is within kJoin of it, the replay goes on
-  // from the path's state (the result is checked like any other, and verified).
+  // and fails from the other by rounding, or a later operation of the segment does (the
+  // search made them all from the path's state). Where the path's own state at a
+  // segment's start differs from the replayed one but is within kJoin of it, the replay
+  // goes on from the path's state (the result is checked like any other, and verified).
   struct Op {
     Control control;
     std::optional<State> anchor;
@@ -409,6 +411,9 @@ std::string HybridSetup::ToPlan(const oc::PathControl& path, bool simplify, Plan
   const auto near = [&](const State& a, const State& b) {
     return a.grasp == b.grasp && a.pivot == b.pivot && std::abs(a.theta - b.theta) <= kJoin &&
            std::abs(a.x - b.x) <= kJoin && std::abs(a.u - b.u) <= kJoin;
+  };
+  const auto same = [](const State& a, const State& b) {
+    return a.grasp == b.grasp && a.pivot == b.pivot && a.theta == b.theta && a.x == b.x && a.u == b.u;
   };
   std::vector<Op> ops;
   for (std::size_t i = 0; i < path.getControlCount(); ++i) {
@@ -427,9 +432,8 @@ std::string HybridSetup::ToPlan(const oc::PathControl& path, bool simplify, Plan
     if (start.grasp != hybrid::kNoGrasp && !model.RecordApproach(start, trace)) return false;
     for (const Op& op : list) {
       // Tried without the trace first, so that a failed attempt records nothing.
-      State next = model.Apply(s, op.control);
-      const bool rejoin = !model.IsValid(next) && op.anchor && near(s, *op.anchor);
-      if (rejoin) next = model.Apply(*op.anchor, op.control);
+      const bool rejoin = op.anchor && !same(s, *op.anchor) && near(s, *op.anchor);
+      const State next = model.Apply(rejoin ? *op.anchor : s, op.control);
       if (!model.IsValid(next)) return false;
       if (trace) model.Apply(rejoin ? *op.anchor : s, op.control, trace);
       s = next;
@@ -499,6 +503,7 @@ std::string HybridSetup::ToPlan(const oc::PathControl& path, bool simplify, Plan
   plan->steps = trace.steps;
   plan->waypoints = trace.waypoints;
   if (model.problem().task == "place") ReverseIntoPlace(*plan);
+  SlowStopsNearBalance(plan);
   const VerifyReport report = VerifyPlan(*plan);
   if (!report.valid) return "internal error: the plan failed verification: " + report.violation;
   const PlanningProblem& p = model.problem();

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <vector>
 
 #include "tippick/mechanics/grip_force.h"
 #include "tippick/types.h"
@@ -23,6 +24,20 @@ inline constexpr double kLinearSpeed = 0.02;  // m/s, nominal, for waypoint time
 /// on the Table I plans (docs/planner.md): those needing up to 0.55 never slid at the
 /// pivot in 30 noisy trials, the one at 0.60 slid in 3, those at 0.76-0.97 in 6-10.
 inline constexpr double kGroundFrictionShare = 0.5;
+
+/// The share of the ground's friction a regrasp's hold (the ground and the finger
+/// that stays) may need at most: real friction is known to +-20 % (the paper's noise
+/// model). A regrasp holds the object on one finger for seconds while that finger
+/// turns against its face and the other lands; replays of regrasps that needed 0.94 to
+/// 0.99 of it dropped the object or slid at the pivot (docs/planner.md, "Holds the
+/// search must not use"). Tips are not held to it: they pass through such states.
+inline constexpr double kRegraspFrictionShare = 0.8;
+
+/// The contacts with their friction coefficients scaled by `share`.
+inline std::vector<Contact> FrictionScaled(std::vector<Contact> contacts, double share) {
+  for (Contact& c : contacts) c.mu *= share;
+  return contacts;
+}
 
 /// The angle in (-pi, pi].
 inline double Wrap(double a) {
@@ -50,6 +65,18 @@ inline std::array<Contact, 2> LiftPushesAside(const Contact& other) {
   out[0].p_W += kContactPlacement * along;
   out[1].p_W -= kContactPlacement * along;
   return out;
+}
+
+/// How far the hold's give (HoldTurn) may swing the lifted object, as a multiple of
+/// its static turn: the ground lets go at once, and a load put on an undamped spring
+/// at once deflects it to twice its static deflection.
+inline constexpr double kHoldOvershoot = 2.0;
+
+/// `pose` turned by kHoldOvershoot times the hold's static turn `turn` (rad): where a
+/// lift's hold must still hold. (The turn is about the grasp; equilibrium does not
+/// depend on where the turned object is, so the pose turns about its own origin.)
+inline Vec3 SwungPose(const Vec3& pose, double turn) {
+  return Vec3(pose.x(), pose.y(), pose.z() + kHoldOvershoot * turn);
 }
 
 /// The lift's force bound (GripperSpec::max_grip_force): the gentlest distribution

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "tippick/mechanics/antipodal.h"
 #include "tippick/planning/plan.h"
 
 namespace tippick::quasistatic {
@@ -11,9 +12,9 @@ Vec2 IdleAt(const Vec2& holder_W, const Vec2& idle_W, double turn) {
 }
 
 std::optional<double> IdleTurn(const Polygon& polygon, const Vec3& pose, const Vec2& holder_B, const Vec2& idle_B,
-                               const Vec2& idle_normal_B, double delta, double clearance, double finger_radius) {
+                               int idle_edge, double delta, double clearance, double finger_radius) {
   const Vec2 h = ToWorld(pose, holder_B), q = ToWorld(pose, idle_B);
-  const double rate = Cross(q - h, -Rotate(pose.z(), idle_normal_B));  // d(distance)/d(turn)
+  const double rate = Cross(q - h, -Rotate(pose.z(), polygon.InwardNormal(idle_edge)));  // d(distance)/d(turn)
   if (std::abs(rate) < std::sin(3 * kPi / 180) * delta) return std::nullopt;
   const double away = rate > 0 ? 1.0 : -1.0;
   // Signed distance of the idle finger from the boundary (< 0 inside).
@@ -43,6 +44,12 @@ std::optional<double> IdleTurn(const Polygon& polygon, const Vec3& pose, const V
   }
   if (!turn && best >= 0.25 * clearance) turn = best_turn;
   if (!turn || IdleAt(h, q, away * *turn).y() < finger_radius) return std::nullopt;
+  // Standing off slides the finger along its face, by clearance / tan(angle between
+  // the finger line and the face): where along the face it stands off, body frame.
+  const Vec2 off_B = Rotate(-pose.z(), Vec2(IdleAt(h, q, away * *turn) - pose.head<2>()));
+  const double along = (off_B - polygon.vertex(idle_edge)).dot(polygon.EdgeDirection(idle_edge));
+  const double length = polygon.EdgeLength(idle_edge), inset = ContactInset(length);
+  if (along < inset || along > length - inset) return std::nullopt;
   return away * *turn;
 }
 

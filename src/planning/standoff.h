@@ -24,9 +24,12 @@ Vec2 IdleAt(const Vec2& holder_W, const Vec2& idle_W, double turn);
 /// than a clearance narrower than delta: the finger line then ends on their normal).
 /// Nothing when the finger line is within 3 degrees of the idle face's normal
 /// (turning barely moves the finger off), or the finger would come within
-/// `finger_radius` of the ground. Fingers in the body frame of the object at `pose`;
-/// `idle_normal_B` is the inward normal of the idle finger's face.
+/// `finger_radius` of the ground, or the turn slides the idle finger along its face
+/// to within ContactInset of the face's ends (the finger would come back onto the
+/// object across the corner, not onto its face: docs/planner.md, "Holds the search
+/// must not use"). Fingers in the body frame of the object at `pose`; `idle_edge` is
+/// the idle finger's face.
 std::optional<double> IdleTurn(const Polygon& polygon, const Vec3& pose, const Vec2& holder_B, const Vec2& idle_B,
-                               const Vec2& idle_normal_B, double delta, double clearance, double finger_radius);
+                               int idle_edge, double delta, double clearance, double finger_radius);
 
 }  // namespace tippick::quasistatic

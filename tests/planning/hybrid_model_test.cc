@@ -964,6 +964,66 @@ TEST_CASE("tip: the finger the box does not need stands off, the gripper turned 
   }
 }
 
+// Finger 1 on the right face at y1 = 40 mm, finger 2 on the top d from the top-right
+// corner: the finger line (-d, L), L = H - y1 = 40 mm, is at atan(L / d) to the top.
+// Tipping CCW about v0 short of the CoM's crossing, finger 1 holds the box alone and
+// finger 2 stands off, the gripper turned about finger 1 until finger 2 is
+// tip_clearance (0.2 mm) above the top: a turn of about clearance / d, which slides
+// finger 2 towards the corner by about clearance L / d. With d = 6 mm that is 1.5 mm
+// (by the bisection below) and it stands off on the top; with d = 2.5 mm it would be
+// past the corner, and finger 2 would come back onto the box across the corner: it
+// stays on.
+TEST_CASE("tip: an idle finger whose standoff would slide it off its face stays on", "[hybrid]") {
+  const double y1 = 0.04, L = kH - y1, clearance = ModelOptions().tip_clearance;
+  const double inset = ContactInset(kW);  // the top's length is W
+  REQUIRE(inset == 0.0005);
+  // Where along the top finger 2 stands `rise` above it, the gripper turned about
+  // finger 1 (body frame, by bisection on the turn, which raises it monotonically).
+  const auto standoff_x = [&](double d, double rise) {
+    const Vec2 f1(kW, y1), v(-d, L);
+    double lo = 0.0, hi = 0.5;
+    for (int it = 0; it < 100; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      ((f1 + Rot(-mid, v)).y() - kH < rise ? lo : hi) = mid;
+    }
+    return (f1 + Rot(-hi, v)).x();
+  };
+  const double phi = 0.35;  // short of the crossing at atan(W / H) = 0.559 rad
+  for (const double d : {0.006, 0.0025}) {
+    INFO("finger 2 " << d * 1000 << " mm from the corner");
+    const double delta = std::hypot(L, d);
+    const PlanningProblem problem = MakeProblem(Box(), delta);
+    const Model model(problem);
+    Trace trace;
+    const State grasped = Grasp(model, model.StartStates().front(), RightFace(y1), Vec2(kW - d, kH), &trace);
+    const std::size_t first = trace.waypoints.size();
+    const State s = model.Apply(grasped, Control{Action::kTip, phi / ModelOptions().max_tip, 0}, &trace);
+    REQUIRE(s.grasp == grasped.grasp);
+    REQUIRE(s.theta == Approx(phi).margin(1e-12));
+    const double x_lo = standoff_x(d, clearance), x_hi = standoff_x(d, 1.05 * clearance);
+    int off = 0;
+    for (std::size_t k = first; k < trace.waypoints.size(); ++k) {
+      const Waypoint& w = trace.waypoints[k];
+      bool on2 = false;
+      for (const PlanContact& c : w.contacts) on2 = on2 || c.with == "finger2";
+      if (on2) continue;
+      ++off;
+      // Standing off as the box turns (not while the gripper turns, the box still).
+      if (w.object_pose == trace.waypoints[k - 1].object_pose) continue;
+      const Vec2 f2_B = Body(w.object_pose, w.fingers[1]);
+      CHECK(f2_B.x() >= x_lo - 1e-9);
+      CHECK(f2_B.x() <= x_hi + 1e-9);
+    }
+    if (d > 0.005) {
+      REQUIRE(x_hi < kW - inset);  // on the top, 4.7 mm from the corner
+      CHECK(off >= static_cast<int>(std::ceil(phi / ModelOptions().max_rotation)));
+    } else {
+      REQUIRE(x_lo > kW);  // past the corner
+      CHECK(off == 0);
+    }
+  }
+}
+
 // Finger 1 on the right face at 70 mm, finger 2 on the top 15 mm away, at
 // x2 = W - sqrt(0.015^2 - 0.01^2) = 38.8 mm. Tipping CCW about v0: until the CoM passes
 // over v0 (at atan(W / H) = 32.0 degrees) the right finger's push holds the box; past it
@@ -1525,6 +1585,38 @@ TEST_CASE("lift: a contact the hold's turn rolls into a corner's inset does not 
   // turned too: the face rule refuses the lift, not the tilt.
   REQUIRE(std::abs(kPi / 2 - (s.theta + turn)) < std::atan(soft.mu_finger));
   CHECK_FALSE(turning.LiftHolds(s, 1.0));
+}
+
+// Both fingers on the left face, the box turned to 90 degrees so that the face is its
+// bottom and the fingers hold it up like a tray: finger 2 at y_B = H/2 - m0 is m0 =
+// 0.3 mm right of the CoM's vertical (the CoM is h = W/2 above the face), finger 1
+// delta = 30 mm further left. The hold's give turns the box and fingers about the
+// grasp midpoint by tau = -(15 mm - m0) m g / K (HoldTurn), which carries the CoM
+// towards finger 2: the CoM is then m0 cos(k tau) - h sin(k |tau|) inside it, k times
+// the static turn. The ground lets go at once, so the turn swings to kHoldOvershoot =
+// 2 times it: at K = 2 N m/rad, 0.12 mm inside with the static turn but 0.06 mm
+// outside swung, and the lift is refused; at K = 4, 0.12 mm inside swung, it lifts.
+TEST_CASE("lift: a tray hold must hold as the hold's give swings the box", "[hybrid]") {
+  const double delta = 0.03, m0 = 0.0003, h = kW / 2;
+  const double y_b = kH / 2 - m0, y_a = y_b + delta;
+  const auto inside = [&](double stiffness, double k) {
+    const double tau = (delta / 2 - m0) * kBoxMass * 9.81 / stiffness;
+    return m0 * std::cos(k * tau) - h * std::sin(k * tau);
+  };
+  REQUIRE(inside(2.0, 1.0) == Approx(0.00012).margin(2e-6));
+  REQUIRE(inside(2.0, 2.0) == Approx(-0.00006).margin(2e-6));
+  REQUIRE(inside(4.0, 2.0) == Approx(0.00012).margin(2e-6));
+  for (const double stiffness : {double(INFINITY), 4.0, 2.0}) {
+    INFO("hold stiffness " << stiffness << " N m/rad");
+    PlanningProblem problem = MakeProblem(Box(), delta);
+    REQUIRE(problem.gravity == 9.81);
+    problem.gripper.hold_stiffness = stiffness;
+    const Model model(problem);
+    State s = Grasp(model, model.StartStates().front(), LeftFace(y_a), Vec2(0.0, y_b));
+    s.theta = kPi / 2;
+    const bool swung_inside = std::isinf(stiffness) || inside(stiffness, 2.0) > 0;
+    CHECK(model.LiftHolds(s, 1.0) == swung_inside);
+  }
 }
 
 // ---------------------------------------------------------------------------------

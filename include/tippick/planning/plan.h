@@ -66,6 +66,25 @@ struct Plan {
 /// the ground touches the object there.
 void ReverseIntoPlace(Plan& plan);
 
+/// Lengthens the waypoint intervals of every tip that stops on one ground vertex with
+/// the CoM still rising towards the balance over it, and no finger on the object that
+/// would stop it going over (docs/planner.md, "Tips that stop short of the balance").
+/// Both planners give their plans these times.
+///
+/// A finger can only push. When the tip stops, the object goes on at the speed it had,
+/// and only gravity slows it: it comes back onto the finger if its kinetic energy,
+/// 1/2 I omega^2 about the vertex, is less than m g dh, dh the rise its CoM still has
+/// to the balance. Each interval of the tip's last rising run is given at most the
+/// angular speed omega = sqrt(m g dh / I) (half the energy that would carry it over),
+/// dh taken at the interval's end and at least that of a CoM 0.1 mm off the vertex's
+/// vertical. I: a uniform plate of the outline with the plan's mass, about the CoM
+/// (PlateInertia), plus m R^2, R from the vertex to the CoM. A tip whose stop has a
+/// finger listed on the object, there or while it stands still after in the same step
+/// (the handover at the balance), pushing against its turn is left as it is; so are
+/// tips that go on over the balance. Later waypoints move on by the time added; a plan
+/// with no such tip keeps its times to the bit.
+void SlowStopsNearBalance(Plan* plan);
+
 /// World position of body point p_B at pose (x, y, theta).
 Vec2 ToWorld(const Vec3& pose, const Vec2& p_B);
 

@@ -1,0 +1,149 @@
+// Tests of SlowStopsNearBalance (plan.h): the times of tips that stop short of the
+// balance, against the energy bound worked out here by hand for a box.
+
+#include <cmath>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "tippick/geometry/polygon.h"
+#include "tippick/planning/plan.h"
+
+namespace tippick {
+namespace {
+
+// A box 50 mm x 80 mm, 100 g, vertex 0 at the body origin; poses (0, 0, theta) turn it
+// CCW about that vertex, which stays at the world origin. The CoM (W/2, H/2) is over
+// it at theta_b = atan(W / H).
+constexpr double kW = 0.05, kH = 0.08, kMass = 0.1, kG = 9.81;
+const double kR = std::hypot(kW / 2, kH / 2);
+const double kBalance = std::atan2(kW, kH);
+// The plate's inertia about the vertex: m (W^2 + H^2) / 12 about the CoM, plus m R^2.
+const double kInertia = kMass * (kW * kW + kH * kH) / 12 + kMass * kR * kR;
+
+Vec2 Rot(double a, const Vec2& v) {
+  return Vec2(std::cos(a) * v.x() - std::sin(a) * v.y(), std::sin(a) * v.x() + std::cos(a) * v.y());
+}
+
+// The contact of a finger at body point p_B pushing along the body's inward normal n_B.
+PlanContact Finger(const char* name, double theta, const Vec2& p_B, const Vec2& n_B) {
+  return PlanContact{name, Rot(theta, p_B), Rot(theta, n_B), 0.5};
+}
+
+// Waypoint at theta, on vertex 0, finger 1 on the right face at 40 mm pushing the box
+// CCW (towards the balance); with `catcher`, finger 2 on the top at x = 10 mm too,
+// whose push turns it CW.
+Waypoint At(double theta, double t, int step, bool catcher) {
+  Waypoint w;
+  w.t = t;
+  w.step = step;
+  w.object_pose = Vec3(0, 0, theta);
+  w.fingers = {Rot(theta, Vec2(kW, 0.04)), Rot(theta, Vec2(0.01, kH))};
+  w.contacts.push_back(PlanContact{"ground", Vec2::Zero(), Vec2(0, 1), 0.9});
+  w.contacts.push_back(Finger("finger1", theta, Vec2(kW, 0.04), Vec2(-1, 0)));
+  if (catcher) w.contacts.push_back(Finger("finger2", theta, Vec2(0.01, kH), Vec2(0, -1)));
+  return w;
+}
+
+constexpr double kStep = 0.01;  // rad per interval
+constexpr double kDt = 0.02;    // s per interval: 0.5 rad/s
+
+// A tip in 0.01 rad intervals of 0.02 s, 15 of them, to `stop`, then (with `then`)
+// the waypoints that follow it.
+Plan TipPlan(double stop, bool catcher_at_stop, const std::vector<Waypoint>& then = {}) {
+  Plan plan;
+  plan.polygon = {{0, 0}, {kW, 0}, {kW, kH}, {0, kH}};
+  plan.com = Vec2(kW / 2, kH / 2);
+  plan.mass = kMass;
+  plan.gravity = kG;
+  PlanStep tip;
+  tip.kind = "tip";
+  PlanStep regrasp;
+  regrasp.kind = "regrasp";
+  plan.steps = {tip, regrasp};
+  const int n = 15;
+  for (int k = 0; k <= n; ++k) {
+    plan.waypoints.push_back(At(stop - (n - k) * kStep, k * kDt, 0, catcher_at_stop && k == n));
+  }
+  for (const Waypoint& w : then) plan.waypoints.push_back(w);
+  return plan;
+}
+
+// The speed bound at a pose `phi` short of the balance: 1/2 I omega^2 = 1/2 m g dh.
+double Cap(double phi) { return std::sqrt(kMass * kG * kR * (1 - std::cos(phi)) / kInertia); }
+
+}  // namespace
+
+TEST_CASE("plate inertia: a rectangle's closed form, and the parallel axes", "[timing]") {
+  const Polygon box({{0, 0}, {kW, 0}, {kW, kH}, {0, kH}});
+  CHECK(PlateInertia(box, Vec2(kW / 2, kH / 2), kMass) == Approx(kMass * (kW * kW + kH * kH) / 12).epsilon(1e-12));
+  CHECK(PlateInertia(box, Vec2::Zero(), kMass) == Approx(kInertia).epsilon(1e-12));
+}
+
+TEST_CASE("a tip that stops short of the balance on a pushing finger is slowed to the energy bound",
+          "[timing]") {
+  const double phi_stop = 0.01;  // the CoM 0.47 mm off the vertex's vertical
+  const double stop = kBalance - phi_stop;
+  // The regrasp after it: the box still, finger 2 landing with a catching push only
+  // at the end (another step: it does not count).
+  std::vector<Waypoint> regrasp;
+  for (int k = 1; k <= 3; ++k) regrasp.push_back(At(stop, 0, 1, k == 3));
+  const Plan plain = TipPlan(stop, false, regrasp);
+  const std::size_t n_tip = plain.waypoints.size() - regrasp.size();
+  Plan plan = plain;
+  // (The regrasp's own times: 0.1 s apart after the tip.)
+  for (std::size_t k = n_tip; k < plan.waypoints.size(); ++k) {
+    plan.waypoints[k].t = plan.waypoints[n_tip - 1].t + 0.1 * static_cast<double>(k - n_tip + 1);
+  }
+  const Plan before = plan;
+  SlowStopsNearBalance(&plan);
+  REQUIRE(plan.waypoints.size() == before.waypoints.size());
+  double added = 0.0;
+  int slowed = 0;
+  for (std::size_t k = 1; k < plan.waypoints.size(); ++k) {
+    INFO("waypoint " << k);
+    const double old_dt = before.waypoints[k].t - before.waypoints[k - 1].t;
+    const double dt = plan.waypoints[k].t - plan.waypoints[k - 1].t;
+    if (k < n_tip) {
+      const double phi = kBalance - plan.waypoints[k].object_pose.z();  // at the interval's end
+      const double expected = std::max(old_dt, kStep / Cap(phi));
+      CHECK(dt == Approx(expected).epsilon(1e-9));
+      slowed += expected > old_dt;
+      added += expected - old_dt;
+    } else {
+      CHECK(dt == Approx(old_dt).epsilon(1e-12));  // the regrasp keeps its durations
+    }
+  }
+  // Slowed within 0.0566 rad of the balance, where the bound falls below 0.5 rad/s:
+  // the last five intervals, ending 0.05 .. 0.01 rad short of it (the last at 0.088
+  // rad/s, 0.113 s).
+  CHECK(slowed == 5);
+  CHECK(plan.waypoints.back().t == Approx(before.waypoints.back().t + added).epsilon(1e-12));
+  CHECK(added > 0.09);
+}
+
+TEST_CASE("tips that a finger catches, that go on over the balance, or stop far from it keep their times",
+          "[timing]") {
+  const double stop = kBalance - 0.01;
+  SECTION("a finger listed at the stop pushes against the turn") {
+    const Plan before = TipPlan(stop, true);
+    Plan plan = before;
+    SlowStopsNearBalance(&plan);
+    for (std::size_t k = 0; k < plan.waypoints.size(); ++k) CHECK(plan.waypoints[k].t == before.waypoints[k].t);
+  }
+  SECTION("the tip goes on past the balance, the CoM falling") {
+    const Plan before = TipPlan(kBalance + 0.03, false);
+    Plan plan = before;
+    SlowStopsNearBalance(&plan);
+    for (std::size_t k = 0; k < plan.waypoints.size(); ++k) CHECK(plan.waypoints[k].t == before.waypoints[k].t);
+  }
+  SECTION("the tip stops 0.1 rad short, where the bound is above 0.5 rad/s") {
+    REQUIRE(Cap(0.1) > kStep / kDt);
+    const Plan before = TipPlan(kBalance - 0.1, false);
+    Plan plan = before;
+    SlowStopsNearBalance(&plan);
+    for (std::size_t k = 0; k < plan.waypoints.size(); ++k) CHECK(plan.waypoints[k].t == before.waypoints[k].t);
+  }
+}
+
+}  // namespace tippick
