@@ -328,8 +328,9 @@ struct Model::Impl {
   }
 
   // `fraction` of the friction cone's half-angle bounds the under finger's tilt, as
-  // held and as turned in the hold (HoldTurn), and the turn, which rolls the object
-  // about the grasp, must leave both fingers on their faces.
+  // held and as turned in the hold (HoldTurn); the turn, which rolls the object about
+  // the grasp, must leave both fingers on their faces; and the fingers must hold the
+  // object as held and as swung by kHoldOvershoot times the turn (SwungPose).
   double LiftMargin(const Fingers& f, const Vec3& pose, double fraction) const {
     double best = -INFINITY;
     const double max_tilt = fraction * alpha + 1e-12;
@@ -342,15 +343,15 @@ struct Model::Impl {
       const BoundaryPoint& a = under == 0 ? f.f1 : f.f2;
       const BoundaryPoint& b = under == 0 ? f.f2 : f.f1;
       if (Tilt(a, pose) > max_tilt || Tilt(a, turned) > max_tilt) continue;
-      // The hold must hold as planned and as the hold's give turns it (a hold that the
-      // fingers' pushes alone carry, CoM between them, tips off one finger when the
-      // turn carries the CoM past it). The ground lets go of the object at once, so the
-      // turn swings to up to kHoldOvershoot times its static value.
       // The force bound as planned (GripForceNeeded, robustness.h, prices the plan so).
       if (!GripWithin(FingerContact(a, pose, problem.mu_finger), FingerContact(b, pose, 0.0), problem.mu_finger,
                       problem.object.mass, com_W, problem.gravity, problem.gripper.max_grip_force)) {
         continue;
       }
+      // The hold must hold as planned and as the hold's give turns it (a hold that the
+      // fingers' pushes alone carry, CoM between them, tips off one finger when the
+      // turn carries the CoM past it). The ground lets go of the object at once, so the
+      // turn swings to up to kHoldOvershoot times its static value.
       double margin = INFINITY;
       for (const Vec3& at : {pose, SwungPose(pose, turn)}) {
         const Contact c_under = FingerContact(a, at, problem.mu_finger), c_other = FingerContact(b, at, 0.0);

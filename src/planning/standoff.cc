@@ -44,8 +44,8 @@ std::optional<double> IdleTurn(const Polygon& polygon, const Vec3& pose, const V
   }
   if (!turn && best >= 0.25 * clearance) turn = best_turn;
   if (!turn || IdleAt(h, q, away * *turn).y() < finger_radius) return std::nullopt;
-  // Standing off slides the finger along its face, by clearance / tan(angle between
-  // the finger line and the face): where along the face it stands off, body frame.
+  // Standing off slides the finger along its face too, by about clearance x tan(angle
+  // between the finger line and the face): where along the face it stands off.
   const Vec2 off_B = Rotate(-pose.z(), Vec2(IdleAt(h, q, away * *turn) - pose.head<2>()));
   const double along = (off_B - polygon.vertex(idle_edge)).dot(polygon.EdgeDirection(idle_edge));
   const double length = polygon.EdgeLength(idle_edge), inset = ContactInset(length);
