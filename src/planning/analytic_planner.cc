@@ -174,6 +174,11 @@ class Procedure {
  private:
   Vec2 VertexW(int i, const Vec3& pose) const { return ToWorld(pose, s_.polygon.vertex(i)); }
   Vec2 FingerW(const Finger& f, const Vec3& pose) const { return ToWorld(pose, f.p_B); }
+  // The grasp: the midpoint of the finger contacts, world frame (where the hold turns
+  // the object, HoldTurn and LiftRise).
+  Vec2 GraspW(const Finger& a, const Finger& b, const Vec3& pose) const {
+    return 0.5 * (FingerW(a, pose) + FingerW(b, pose));
+  }
   Vec2 NormalW(const Finger& f, const Vec3& pose) const {
     return Rotate(pose.z(), s_.polygon.InwardNormal(f.edge));
   }
@@ -254,7 +259,7 @@ class Procedure {
     const double mu2 = c_.squeeze_free ? 0.0 : s_.mu_finger;
     // The hold as held and as the hold's give swings it when the ground lets go
     // (kHoldOvershoot).
-    const Vec2 grasp = 0.5 * (FingerW(f1, pose) + FingerW(f2, pose));
+    const Vec2 grasp = GraspW(f1, f2, pose);
     const double turn = HoldTurn(grasp, ToWorld(pose, s_.com_B), s_.mass * s_.gravity, s_.hold_stiffness);
     for (const Vec3& at : {pose, SwungPose(pose, turn)}) {
       const Contact under = FingerContact(f1, at, s_.mu_finger), other = FingerContact(f2, at, mu2);
@@ -529,7 +534,7 @@ class Procedure {
     }
     StandBack();
     AddStep(Step("lift"));
-    const Vec2 grasp = 0.5 * (FingerW(f1_, pose_) + FingerW(f2_, pose_));
+    const Vec2 grasp = GraspW(f1_, f2_, pose_);
     const double rise = LiftRise(VerticesW(pose_), grasp, ToWorld(pose_, s_.com_B), s_.mass * s_.gravity,
                                  s_.options.lift_height, s_.hold_stiffness);
     const int n = std::max(1, static_cast<int>(std::ceil(rise / s_.options.max_travel)));

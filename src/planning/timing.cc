@@ -22,14 +22,16 @@ std::optional<Vec2> OnePivot(const Waypoint& w) {
   return pivot;
 }
 
-// Interval k (from waypoint k - 1 to k) turns the object about one ground vertex,
-// and its CoM rises: the vertex, and the turn's sign.
-struct Rising {
+// Interval k (from waypoint k - 1 to k) turns the object about one ground vertex:
+// the vertex, the turn's sign, and whether the CoM rises.
+struct Turn {
   Vec2 pivot;
   double sign;
+  bool rising;
+  bool Continues(const Turn& t) const { return t.sign == sign && (t.pivot - pivot).norm() <= 1e-9; }
 };
 
-std::optional<Rising> RisingTurn(const Plan& plan, std::size_t k) {
+std::optional<Turn> TurnAbout(const Plan& plan, std::size_t k) {
   const Waypoint& a = plan.waypoints[k - 1];
   const Waypoint& b = plan.waypoints[k];
   const double turn = b.object_pose.z() - a.object_pose.z();
@@ -37,8 +39,7 @@ std::optional<Rising> RisingTurn(const Plan& plan, std::size_t k) {
   const std::optional<Vec2> pa = OnePivot(a), pb = OnePivot(b);
   if (!pa || !pb || (*pa - *pb).norm() > 1e-9) return std::nullopt;
   const double ya = ToWorld(a.object_pose, plan.com).y(), yb = ToWorld(b.object_pose, plan.com).y();
-  if (!(yb > ya)) return std::nullopt;
-  return Rising{*pb, turn > 0 ? 1.0 : -1.0};
+  return Turn{*pb, turn > 0 ? 1.0 : -1.0, yb > ya};
 }
 
 // A finger listed on the object at waypoint k whose push turns it against `sign`
@@ -68,25 +69,24 @@ void SlowStopsNearBalance(Plan* plan) {
 
   std::size_t k = 1;
   while (k < n) {
-    const std::optional<Rising> first = RisingTurn(*plan, k);
-    if (!first) {
+    const std::optional<Turn> first = TurnAbout(*plan, k);
+    if (!first || !first->rising) {
       ++k;
       continue;
     }
     // The run of rising intervals [k, end] about the same vertex, turning the same way.
-    std::size_t end = k;
-    while (end + 1 < n) {
-      const std::optional<Rising> next = RisingTurn(*plan, end + 1);
-      if (!next || next->sign != first->sign || (next->pivot - first->pivot).norm() > 1e-9) break;
-      ++end;
-    }
     // It stops unless the next interval turns on the same way about the vertex (over
     // the balance, the CoM then falling).
+    std::size_t end = k;
     bool stops = true;
-    if (end + 1 < n) {
-      const double turn = w[end + 1].object_pose.z() - w[end].object_pose.z();
-      const std::optional<Vec2> pivot = OnePivot(w[end + 1]);
-      stops = !(turn * first->sign > 0 && pivot && (*pivot - first->pivot).norm() <= 1e-9);
+    while (end + 1 < n) {
+      const std::optional<Turn> next = TurnAbout(*plan, end + 1);
+      if (!next || !first->Continues(*next)) break;
+      if (!next->rising) {
+        stops = false;
+        break;
+      }
+      ++end;
     }
     bool caught = false;
     for (std::size_t j = end; stops && j < n && !caught; ++j) {
