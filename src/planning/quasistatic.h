@@ -17,6 +17,12 @@ inline constexpr double kMarginTol = 1e-9;    // m: equilibrium margin that stil
 inline constexpr double kAngularSpeed = 0.5;  // rad/s, nominal, for waypoint times
 inline constexpr double kLinearSpeed = 0.02;  // m/s, nominal, for waypoint times
 
+/// The least time of an interval in which a finger comes onto the object or leaves it,
+/// s. The load a finger carries comes off (or on) through the gripper's compliance: a
+/// finger let go in a few milliseconds releases the mount's deflection as a blow on the
+/// other finger's contact (docs/planner.md, "Contacts made and broken slowly").
+inline constexpr double kContactChangeTime = 0.05;
+
 /// The share of the ground's friction a plan should need at most
 /// (GroundFrictionShare). Real friction is known to +-20 % (the paper's noise model),
 /// so a plan that needs more than 0.8 of it fails on some surfaces; the rest of the

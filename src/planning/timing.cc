@@ -51,13 +51,25 @@ bool Catches(const Waypoint& w, const Vec2& pivot, double sign) {
   return false;
 }
 
+bool Lists(const Waypoint& w, const char* finger) {
+  return std::any_of(w.contacts.begin(), w.contacts.end(), [&](const PlanContact& c) { return c.with == finger; });
+}
+
+// A finger listed on the object at one waypoint and not at the other.
+bool ChangesFingerContact(const Waypoint& a, const Waypoint& b) {
+  for (const char* finger : {"finger1", "finger2"})
+    if (Lists(a, finger) != Lists(b, finger)) return true;
+  return false;
+}
+
 }  // namespace
 
 double quasistatic::NominalDuration(const Waypoint& from, const Waypoint& to) {
   const double rotation = std::abs(to.object_pose.z() - from.object_pose.z());
   double travel = (to.object_pose.head<2>() - from.object_pose.head<2>()).norm();
   for (int f = 0; f < 2; ++f) travel = std::max(travel, (to.fingers[f] - from.fingers[f]).norm());
-  return std::max(rotation / quasistatic::kAngularSpeed, travel / quasistatic::kLinearSpeed);
+  const double nominal = std::max(rotation / quasistatic::kAngularSpeed, travel / quasistatic::kLinearSpeed);
+  return ChangesFingerContact(from, to) ? std::max(nominal, quasistatic::kContactChangeTime) : nominal;
 }
 
 void SlowStopsNearBalance(Plan* plan) {

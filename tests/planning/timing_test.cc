@@ -1,12 +1,17 @@
-// Tests of SlowStopsNearBalance (plan.h): the times of tips that stop short of the
-// balance, against the energy bound worked out here by hand for a box.
+// Tests of the plans' times: SlowStopsNearBalance (plan.h), the times of tips that stop
+// short of the balance, against the energy bound worked out here by hand for a box; and
+// the least time of an interval in which a finger comes onto the object or leaves it.
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include <catch2/catch.hpp>
 
+#include "simulation/simulation_test_util.h"
 #include "tippick/geometry/polygon.h"
+#include "tippick/planning/ompl_planner.h"
 #include "tippick/planning/plan.h"
 
 namespace tippick {
@@ -144,6 +149,59 @@ TEST_CASE("tips that a finger catches, that go on over the balance, or stop far 
     SlowStopsNearBalance(&plan);
     for (std::size_t k = 0; k < plan.waypoints.size(); ++k) CHECK(plan.waypoints[k].t == before.waypoints[k].t);
   }
+}
+
+// Waypoint times at the nominal speeds, restated from docs/planner.md ("Procedure"):
+// 0.5 rad/s for the object's turn, 20 mm/s for the object's and each finger's travel.
+double Nominal(const Waypoint& a, const Waypoint& b) {
+  double travel = (b.object_pose.head<2>() - a.object_pose.head<2>()).norm();
+  for (std::size_t f = 0; f < 2; ++f) travel = std::max(travel, (b.fingers[f] - a.fingers[f]).norm());
+  return std::max(std::abs(b.object_pose.z() - a.object_pose.z()) / 0.5, travel / 0.02);
+}
+
+bool Lists(const Waypoint& w, const std::string& name) {
+  return std::any_of(w.contacts.begin(), w.contacts.end(), [&](const PlanContact& c) { return c.with == name; });
+}
+
+// Every interval of `plan` in which a finger comes onto the object or leaves it lasts
+// at least 0.05 s, and at least its nominal time; returns how many of them the 0.05 s
+// decides (their nominal time is shorter).
+int CheckContactChanges(const Plan& plan) {
+  int floored = 0;
+  for (std::size_t k = 1; k < plan.waypoints.size(); ++k) {
+    const Waypoint& a = plan.waypoints[k - 1];
+    const Waypoint& b = plan.waypoints[k];
+    if (Lists(a, "finger1") == Lists(b, "finger1") && Lists(a, "finger2") == Lists(b, "finger2")) continue;
+    const double dt = b.t - a.t, nominal = Nominal(a, b);
+    INFO("interval " << k << ": " << dt << " s, nominal " << nominal << " s");
+    CHECK(dt >= 0.05 - 1e-12);
+    CHECK(dt >= nominal - 1e-12);
+    if (nominal < 0.05 - 1e-9) {
+      CHECK(std::abs(dt - 0.05) < 1e-9);
+      ++floored;
+    }
+  }
+  return floored;
+}
+
+TEST_CASE("a finger comes onto the object or leaves it over at least 0.05 s, in both planners", "[timing]") {
+  // A landing at the swing's full speed strikes the object: the water bottle's finger 1,
+  // landing 0.7 mm in 0.035 s, hit its neck with 1.15 N and turned the bottle 0.33 deg
+  // towards its balance, 0.45 deg away (docs/planner.md, "Contacts made and broken
+  // slowly").
+  int floored = 0;
+  for (const char* task : {"pick", "place"}) {
+    floored += CheckContactChanges(test::BundledPlan("beverage_container", 0.059, "rubber", task));
+    floored += CheckContactChanges(test::BundledPlan("milk_carton", 0.0705, "rubber", task));
+    OmplPlannerOptions options;
+    options.planner = "RRT";
+    options.seed = 1;
+    options.time_limit = 20.0;  // generous: the search stops at its first plan
+    const Plan plan = PlanOmpl(test::BundledProblem("beverage_container", 0.059, "rubber", task), options);
+    REQUIRE(plan.status == "solved");
+    floored += CheckContactChanges(plan);
+  }
+  CHECK(floored > 0);  // the rule decides some of these intervals
 }
 
 }  // namespace tippick
