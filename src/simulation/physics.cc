@@ -90,16 +90,16 @@ GuardedPlacement GuardedApproach(const Plan& plan, const Vec2& offset) {
 
 namespace {
 
-// Adds finger 2's turn about finger 1 from waypoint `from` on to `turns` (one per
-// waypoint): it holds while finger 2 stays on that contact, fades out over the stretch
-// after where it touches nothing (its next swing), and is gone from its next landing
-// on, the plan's own landing; kept to the end if it never lands again.
-void AddFinger2Turn(const Plan& plan, std::size_t from, double turn, std::vector<double>& turns) {
+// Adds a finger's turn about the other finger from waypoint `from` on to `turns` (one
+// per waypoint): it holds while the finger (`name`) stays on that contact, fades out over
+// the stretch after where it touches nothing (its next swing), and is gone from its next
+// landing on, the plan's own landing; kept to the end if it never lands again.
+void AddTurn(const Plan& plan, const std::string& name, std::size_t from, double turn, std::vector<double>& turns) {
   const std::size_t n = turns.size();
   std::size_t k = from;
-  while (k < n && FindContact(plan.waypoints[k], "finger2")) turns[k++] += turn;
+  while (k < n && FindContact(plan.waypoints[k], name)) turns[k++] += turn;
   std::size_t land = k;
-  while (land < n && !FindContact(plan.waypoints[land], "finger2")) ++land;
+  while (land < n && !FindContact(plan.waypoints[land], name)) ++land;
   for (std::size_t j = k; j < land; ++j)
     turns[j] += land == n ? turn : turn * double(land - j) / double(land - k + 1);
 }
@@ -194,7 +194,7 @@ std::vector<std::array<Vec2, 2>> FingerCentres(const Plan& plan, const Vec2& off
     // Finger 2's guarded turn, from its first contact on (GuardedApproach gives a
     // turn only when waypoint 0 lists it).
     std::vector<double> rotation(n, 0.0);
-    if (i == 1 && turn != 0.0) AddFinger2Turn(plan, 0, turn, rotation);
+    if (i == 1 && turn != 0.0) AddTurn(plan, name, 0, turn, rotation);
     std::vector<std::optional<Vec2>> shift(n);
     for (std::size_t k = 0; k < n; ++k) {
       const Waypoint& w = plan.waypoints[k];
@@ -264,7 +264,7 @@ std::vector<int> GroundVertices(const Plan& plan, const Waypoint& w) {
 class PlanTrack {
  public:
   PlanTrack(const Plan& plan, std::vector<std::array<Vec2, 2>> centres)
-      : plan_(plan), centres_(std::move(centres)), turn_(plan.waypoints.size(), 0.0) {
+      : plan_(plan), centres_(std::move(centres)), turn_(plan.waypoints.size(), {0.0, 0.0}) {
     for (const Waypoint& w : plan.waypoints) ground_.push_back(GroundVertices(plan, w));
   }
   double start() const { return plan_.waypoints.front().t; }
@@ -279,19 +279,26 @@ class PlanTrack {
     u_ = t1 > t0 ? std::clamp((tau - t0) / (t1 - t0), 0.0, 1.0) : 1.0;
   }
   std::size_t next() const { return std::min(k_ + 1, plan_.waypoints.size() - 1); }
+  // Finger i's centre: finger 1 turned by its guard turn about finger 2, then finger 2
+  // by its own about where finger 1 is.
   Vec2 Centre(int i) const {
-    const auto f = static_cast<std::size_t>(i);
-    const Vec2 c = (1 - u_) * centres_[k_][f] + u_ * centres_[next()][f];
-    const double turn = (1 - u_) * turn_[k_] + u_ * turn_[next()];
-    if (i == 0 || turn == 0.0) return c;
-    const Vec2 c1 = Centre(0);
-    return c1 + Rotate(turn, Vec2(c - c1));
+    std::array<Vec2, 2> c;
+    for (std::size_t f = 0; f < 2; ++f) c[f] = (1 - u_) * centres_[k_][f] + u_ * centres_[next()][f];
+    for (std::size_t f = 0; f < 2; ++f) {
+      const double turn = (1 - u_) * turn_[k_][f] + u_ * turn_[next()][f];
+      if (turn != 0.0) c[f] = c[1 - f] + Rotate(turn, Vec2(c[f] - c[1 - f]));
+    }
+    return c[static_cast<std::size_t>(i)];
   }
   // Waypoint index the cursor's segment starts at, and how far along it is.
   std::size_t index() const { return k_; }
   double along() const { return u_; }
-  // The guarded landing at waypoint `land` turned finger 2 on by `turn` about finger 1.
-  void TurnFinger2From(std::size_t land, double turn) { AddFinger2Turn(plan_, land, turn, turn_); }
+  // A guarded landing at waypoint `land` turned finger i on by `turn` about the other.
+  void TurnFingerFrom(int i, std::size_t land, double turn) {
+    std::vector<double> turns(turn_.size(), 0.0);
+    AddTurn(plan_, i == 0 ? "finger1" : "finger2", land, turn, turns);
+    for (std::size_t k = 0; k < turns.size(); ++k) turn_[k][static_cast<std::size_t>(i)] += turns[k];
+  }
   Vec2 CentreAt(std::size_t k, int i) const { return centres_[k][static_cast<std::size_t>(i)]; }
   Pose2 ObjectPose() const {
     const Vec3 p = (1 - u_) * plan_.waypoints[k_].object_pose + u_ * plan_.waypoints[next()].object_pose;
@@ -310,7 +317,7 @@ class PlanTrack {
  private:
   const Plan& plan_;
   std::vector<std::array<Vec2, 2>> centres_;
-  std::vector<double> turn_;  // finger 2's extra turn about finger 1 per waypoint (guarded landings), rad
+  std::vector<std::array<double, 2>> turn_;  // each finger's extra turn about the other per waypoint (guarded landings), rad
   std::vector<std::vector<int>> ground_;
   std::size_t k_ = 0;
   double u_ = 0;
@@ -393,26 +400,43 @@ SimulationResult SimulatePlan(const Plan& plan, const SimulationSettings& settin
   double total = plan_end + retreat + settings.hold_time;
   double waited = 0.0;  // s of simulation time the plan has waited
 
-  // Guarded landings (the paper's guard C0): where a regrasp swing lands finger 2 and
-  // it is not pressing on the object, the plan waits while finger 2 turns on about
-  // finger 1, in the swing's direction at landing_turn_rate, until its contact force
-  // reaches landing_force or it has turned landing_max_turn.
+  // Guarded landings (the paper's guard C0). Where a regrasp swing lands finger 2 and it
+  // is not pressing on the object, and where the lift begins with a listed finger that
+  // touches nothing (the object a little off the plan, so the lift would start on one
+  // finger and swing the object into the other), the plan waits while that finger turns
+  // on about the other one, towards the object, at landing_turn_rate: a landing until
+  // the finger presses with landing_force, the lift's start until it touches at all,
+  // either at most by landing_max_turn.
   struct Landing {
-    std::size_t waypoint;
-    double dir;  // +1: the swing turned finger 2 counter-clockwise about finger 1
+    std::size_t waypoint;  // guarded once the plan reaches it
+    int finger;            // 0 or 1
+    double dir;            // +1: the finger turns counter-clockwise about the other
+    bool lift;             // the lift's start: guarded only if the finger touches nothing
   };
   std::vector<Landing> landings;
   for (std::size_t k = 1; k < plan.waypoints.size(); ++k) {
     const Waypoint& w = plan.waypoints[k];
     const Waypoint& before = plan.waypoints[k - 1];
     const auto s_k = static_cast<std::size_t>(w.step);
-    if (s_k >= plan.steps.size() || plan.steps[s_k].kind != "regrasp") continue;
-    if (!FindContact(w, "finger2") || FindContact(before, "finger2")) continue;
-    const double swing = Cross(before.fingers[1] - before.fingers[0], w.fingers[1] - w.fingers[0]);
-    landings.push_back(Landing{k, swing >= 0 ? 1.0 : -1.0});
+    if (s_k >= plan.steps.size()) continue;
+    if (plan.steps[s_k].kind == "regrasp" && FindContact(w, "finger2") && !FindContact(before, "finger2")) {
+      const double swing = Cross(before.fingers[1] - before.fingers[0], w.fingers[1] - w.fingers[0]);
+      landings.push_back(Landing{k, 1, swing >= 0 ? 1.0 : -1.0, false});
+    }
+    // The lift's first waypoint off the ground: guarded at the last one on it, each
+    // listed finger turning the way whose velocity has a positive dot with its contact
+    // normal (into the object).
+    if (plan.steps[s_k].kind == "lift" && !FindContact(w, "ground") && FindContact(before, "ground")) {
+      for (int f = 0; f < 2; ++f) {
+        const PlanContact* c = FindContact(w, f == 0 ? "finger1" : "finger2");
+        if (!c) continue;
+        const Vec2 arm = w.fingers[static_cast<std::size_t>(f)] - w.fingers[static_cast<std::size_t>(1 - f)];
+        landings.push_back(Landing{k - 1, f, Cross(arm, c->normal) >= 0 ? 1.0 : -1.0, true});
+      }
+    }
   }
   std::size_t landing = 0;  // the next landing to guard
-  double guard_turn = 0.0;  // finger 2's turn at it so far
+  double guard_turn = 0.0;  // the guarded finger's turn at it so far
   const std::size_t last = plan.waypoints.size() - 1;
   std::array<Vec2, 2> away{Vec2::Zero(), Vec2::Zero()};
   if (place) {
@@ -489,17 +513,24 @@ SimulationResult SimulatePlan(const Plan& plan, const SimulationSettings& settin
     // (The cursor stands still while the plan waits, so a landing once reached stays
     // reached until it is done.)
     if (landing < landings.size() && !place) {
-      const std::size_t k = landings[landing].waypoint;
+      const Landing& guard = landings[landing];
+      const auto f = static_cast<std::size_t>(guard.finger);
+      const std::size_t k = guard.waypoint;
       const bool reached = track.index() >= k || (track.index() + 1 == k && track.along() >= 1.0);
-      const bool pressing = contacts.finger_contacts[1] > 0 &&
-                            perturbation.force_sensing_scale * contacts.finger_force[1].norm() >= settings.landing_force;
-      if (reached && (pressing || std::abs(guard_turn) >= settings.landing_max_turn)) {
+      // A regrasp's landing waits for the finger to press. The lift's start waits only for
+      // it to touch (the lift's own give loads it: pressing harder there turns the object),
+      // and only while the object is on the ground (on one finger alone, waiting lets it
+      // fall off that finger).
+      const bool touching = contacts.finger_contacts[f] > 0;
+      const bool pressing = touching && perturbation.force_sensing_scale * contacts.finger_force[f].norm() >= settings.landing_force;
+      const bool done = guard.lift ? touching || contacts.ground_contacts == 0 : pressing;
+      if (reached && (done || std::abs(guard_turn) >= settings.landing_max_turn)) {
         guard_turn = 0.0;
         ++landing;
       } else if (reached) {
         const double dt = check_every * settings.timestep;
-        const double turn = landings[landing].dir * settings.landing_turn_rate * dt;
-        track.TurnFinger2From(k, turn);
+        const double turn = guard.dir * settings.landing_turn_rate * dt;
+        track.TurnFingerFrom(guard.finger, k, turn);
         guard_turn += turn;
         waited += dt;
         plan_end += dt;

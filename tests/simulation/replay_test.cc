@@ -204,6 +204,20 @@ TEST_CASE("a regrasp lands finger 2 by a force guard: off by the pivot's slide, 
   RequireSuccess(SimulatePlan(plan, blind));
 }
 
+TEST_CASE("the lift waits for a listed finger that touches nothing: ompl:KPIECE1's container on masking tape",
+          "[simulation][landing]") {
+  // The last tip ends with finger 1 listed on the container without force, finger 2
+  // pushing. In the replay the container is 0.08 deg off its planned pose there and
+  // finger 1 clear of its face: unguarded, the lift starts on finger 2 alone and turns
+  // the container into finger 1, which slips 3 mm. Guarded, the plan waits at the last
+  // waypoint on the ground while finger 1 turns on about finger 2 until it touches.
+  // (A fixture, tests/data/plans/README.md.)
+  const Plan plan =
+      ReadPlanFile(std::string(TIPPICK_TEST_DATA_DIR) + "/plans/beverage_container_masking_tape_pick_lift.json");
+  REQUIRE(VerifyPlan(plan).valid);
+  RequireGuardNeeded(plan, SimulationSettings{});
+}
+
 TEST_CASE("a place lets go away from the faces the fingers end on, not their last contacts'", "[simulation]") {
   // ompl:KPIECE1's place of the container on rubber (seed 2, searched without the
   // swings' corner clearance) swings finger 1 about finger 2 from one side face (edge 3)

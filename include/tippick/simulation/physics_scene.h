@@ -64,8 +64,9 @@ struct SimulationSettings {
   double track_limit = 0.010;          ///< replay: object off its planned pose by this fails, m
   double min_final_height = 0.005;     ///< replay: lowest vertex above ground after a pick, m
   double landing_force = 0.3;          ///< replay: a regrasp's landing of finger 2 waits until it presses this hard, N
-  double landing_turn_rate = 0.1;      ///< replay: meanwhile finger 2 turns on about finger 1 at this rate, rad/s
-  double landing_max_turn = 0.05;      ///< replay: by at most this much, rad (then the plan goes on)
+                                       ///< (the lift's start waits for a listed finger touching nothing to touch)
+  double landing_turn_rate = 0.1;      ///< replay: meanwhile the finger turns on about the other at this rate, rad/s
+  double landing_max_turn = 0.05;      ///< replay: by at most this much, rad (then the plan goes on; 0: no guards)
 };
 
 /// The object of a scene: polygon (body frame, CCW or CW), CoM, mass, initial pose.
