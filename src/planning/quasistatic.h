@@ -18,9 +18,11 @@ inline constexpr double kAngularSpeed = 0.5;  // rad/s, nominal, for waypoint ti
 inline constexpr double kLinearSpeed = 0.02;  // m/s, nominal, for waypoint times
 
 /// The least time of an interval in which a finger comes onto the object or leaves it,
-/// s. The load a finger carries comes off (or on) through the gripper's compliance: a
-/// finger let go in a few milliseconds releases the mount's deflection as a blow on the
-/// other finger's contact (docs/planner.md, "Contacts made and broken slowly").
+/// s. A landing whose last interval is short comes in at the swing's full speed, and a
+/// compliant gripper's finger strikes the object with its mount's momentum (the water
+/// bottle's finger 1: 1.15 N, turning the bottle 0.33 deg towards its balance). Leaving
+/// gets the same least time, so that a place, a pick reversed, lands as slowly
+/// (docs/planner.md, "Contacts made and broken slowly").
 inline constexpr double kContactChangeTime = 0.05;
 
 /// The share of the ground's friction a plan should need at most
