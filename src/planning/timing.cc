@@ -51,14 +51,10 @@ bool Catches(const Waypoint& w, const Vec2& pivot, double sign) {
   return false;
 }
 
-bool Lists(const Waypoint& w, const char* finger) {
-  return std::any_of(w.contacts.begin(), w.contacts.end(), [&](const PlanContact& c) { return c.with == finger; });
-}
-
 // A finger listed on the object at one waypoint and not at the other.
 bool ChangesFingerContact(const Waypoint& a, const Waypoint& b) {
   for (const char* finger : {"finger1", "finger2"})
-    if (Lists(a, finger) != Lists(b, finger)) return true;
+    if ((FindContact(a, finger) == nullptr) != (FindContact(b, finger) == nullptr)) return true;
   return false;
 }
 

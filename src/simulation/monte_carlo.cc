@@ -190,9 +190,8 @@ std::string NoiseSpec(const NoiseModel& noise) {
 
 Vec2 PlacementTangent(const Plan& plan) {
   if (!plan.waypoints.empty()) {
-    for (const PlanContact& c : plan.waypoints.front().contacts) {
-      if (c.with == "finger1") return Vec2(c.normal.y(), -c.normal.x()).normalized();
-    }
+    if (const PlanContact* c = FindContact(plan.waypoints.front(), "finger1"))
+      return Vec2(c->normal.y(), -c->normal.x()).normalized();
   }
   return Vec2(1.0, 0.0);
 }

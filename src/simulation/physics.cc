@@ -29,12 +29,6 @@ double HullDistance(const std::vector<Vec2>& hull, const Pose2& a, const Pose2& 
   return worst;
 }
 
-const PlanContact* FindContact(const Waypoint& w, const std::string& with) {
-  for (const PlanContact& c : w.contacts)
-    if (c.with == with) return &c;
-  return nullptr;
-}
-
 // Signed distance of a world point from the object's boundary at `pose`: < 0 inside.
 double SignedDistance(const Polygon& polygon, const Vec3& pose, const Vec2& p_W) {
   const Vec2 p_B = Rotate(-pose.z(), Vec2(p_W - pose.head<2>()));

@@ -39,6 +39,10 @@ struct Waypoint {
   std::vector<PlanContact> contacts;
 };
 
+/// The first of `w`'s contacts with `with` ("ground", "finger1" or "finger2"), or
+/// nullptr when it lists none.
+const PlanContact* FindContact(const Waypoint& w, const std::string& with);
+
 /// Everything a plan file holds.
 struct Plan {
   std::string task = "pick";      ///< "pick" or "place"
