@@ -178,6 +178,7 @@ if(TIPPICK_BUILD_TESTS)
     tests/simulation/calibration_test.cc
     tests/simulation/replay_test.cc
     tests/simulation/monte_carlo_test.cc
+    tests/golden/replay_golden_test.cc
   )
   target_link_libraries(tippick_tests PRIVATE tippick Catch2::Catch2 CGAL::CGAL)
   target_include_directories(tippick_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
@@ -193,6 +194,8 @@ if(TIPPICK_BUILD_TESTS)
     add_test(NAME ompl_plans COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/tools/ompl_plans_test.py $<TARGET_FILE:tippick_cli> ${CMAKE_CURRENT_SOURCE_DIR})
     add_test(NAME bench_report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/tools/bench_report_test.sh ${CMAKE_CURRENT_SOURCE_DIR} $<TARGET_FILE:tippick_cli>)
     set_tests_properties(bench_report PROPERTIES SKIP_RETURN_CODE 77)
+    add_test(NAME golden_plans COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/golden/golden_plans_test.sh
+             $<TARGET_FILE:tippick_cli> ${CMAKE_CURRENT_SOURCE_DIR})
   endif()
 endif()
 
