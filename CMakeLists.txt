@@ -52,8 +52,12 @@ add_library(tippick SHARED
   src/mechanics/antipodal.cc
   src/planning/plan.cc
   src/planning/robustness.cc
+  src/planning/grasp_geometry.cc
+  src/planning/start_edges.cc
+  src/planning/finish.cc
   src/planning/standoff.cc
   src/planning/timing.cc
+  src/planning/analytic_procedure.cc
   src/planning/analytic_planner.cc
   src/planning/verify.cc
   src/planning/collision.cc

@@ -77,8 +77,8 @@ const Plan& CheckedPlan(const std::string& key, const PlanningProblem& problem,
 
 // Fails the benchmark, with the planner's reason, unless the plan is solved.
 bool RequireSolved(benchmark::State& state, const Plan& plan) {
-  if (plan.status == "solved") return true;
-  const std::string message = plan.status + ": " + plan.reason;
+  if (plan.status == PlanStatus::kSolved) return true;
+  const std::string message = std::string(ToString(plan.status)) + ": " + plan.reason;
   state.SkipWithError(message.c_str());
   return false;
 }
@@ -135,7 +135,7 @@ BundledCase FindSolvableDelta(const std::string& path) {
       ++tried;
       AnalyticPlanInfo info;
       const Plan plan = PlanAnalytic(problem, AnalyticPlannerOptions{}, &info);
-      if (plan.status == "solved" && info.squeeze_free) {
+      if (plan.status == PlanStatus::kSolved && info.squeeze_free) {
         result.problem = problem;
         return result;
       }
@@ -188,7 +188,7 @@ void BM_OmplPlanBundled(benchmark::State& state, const std::string& path, const 
     const auto start = std::chrono::steady_clock::now();
     const Plan plan = PlanOmpl(*problem, options);
     times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    solved += plan.status == "solved";
+    solved += plan.status == PlanStatus::kSolved;
     benchmark::DoNotOptimize(plan.waypoints.data());
   }
   // The median and the solved count go into the label: Google Benchmark 1.7's CSV

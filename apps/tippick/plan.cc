@@ -103,7 +103,7 @@ int RunPlan(const PlanOptions& o) {
     problem.mu_ground = object.mu_ground.value_or(kDefaultGroundFriction);
   }
   problem.rest_edge = o.rest_edge.value_or(object.rest_edge.value_or(-1));
-  problem.task = o.place ? "place" : "pick";
+  problem.task = o.place ? Task::kPlace : Task::kPick;
   if (!o.scene.empty()) problem.scene = ReadSceneFile(o.scene);
   if (!o.arm.empty()) problem.arm = ReadArmFile(o.arm);
 
@@ -116,17 +116,17 @@ int RunPlan(const PlanOptions& o) {
     options.allow_squeeze = o.allow_squeeze;
     plan = PlanAnalytic(problem, options, &info);
     // The paper's model needs antipodal pairs too: no hint where there are none.
-    if (plan.status == "infeasible" && !o.allow_squeeze &&
+    if (plan.status == PlanStatus::kInfeasible && !o.allow_squeeze &&
         !FindAntipodalPairs(problem.object.polygon, problem.gripper.delta, problem.mu_finger).empty()) {
       plan.reason += " (squeeze-free plans only; --allow-squeeze also tries the paper's model)";
     }
     plan.seed = o.seed.value_or(0);
-    if (problem.arm && plan.status == "solved") {
+    if (problem.arm && plan.status == PlanStatus::kSolved) {
       // The paper's procedure assumes an arm that takes any finger pose; say why this
       // arm cannot execute it (the OMPL planners plan within the arm's reach).
       const PlanTrajectory timed = TimePlan(plan, EndEffectorLimits{}, problem.arm);
       if (!timed.ok) {
-        plan.status = "infeasible";
+        plan.status = PlanStatus::kInfeasible;
         plan.reason = "the analytic plan is not one the arm can execute: " + timed.reason +
                       "; the OMPL planners plan within the arm's reach and joint limits (--planner ompl:RRT)";
         plan.steps.clear();
@@ -149,24 +149,24 @@ int RunPlan(const PlanOptions& o) {
   int steps = 0, regrasps = 0;
   for (const PlanStep& s : plan.steps) {
     ++steps;
-    regrasps += s.kind == "regrasp";
+    regrasps += s.kind == StepKind::kRegrasp;
   }
   if (o.json) {
-    nlohmann::ordered_json summary{{"status", plan.status},         {"reason", plan.reason},
+    nlohmann::ordered_json summary{{"status", ToString(plan.status)},         {"reason", plan.reason},
                                    {"planner", plan.planner},       {"seed", plan.seed},
                                    {"planning_time_s", plan.planning_time_s},
                                    {"steps", steps},                {"waypoints", plan.waypoints.size()}};
     std::cout << summary.dump() << '\n';
-  } else if (plan.status == "solved") {
-    std::cout << problem.task << " of " << object.name << ": solved, " << steps << " steps (" << regrasps
+  } else if (plan.status == PlanStatus::kSolved) {
+    std::cout << ToString(problem.task) << " of " << object.name << ": solved, " << steps << " steps (" << regrasps
               << " regrasps), " << plan.waypoints.size() << " waypoints, verified"
               << (info.squeeze_free ? "" : "; NOTE: relies on the fingers squeezing (the paper's model)");
     if (!o.output.empty()) std::cout << "; written to " << o.output;
     std::cout << '\n';
   } else {
-    std::cout << problem.task << " of " << object.name << ": " << plan.status << ": " << plan.reason << '\n';
+    std::cout << ToString(problem.task) << " of " << object.name << ": " << ToString(plan.status) << ": " << plan.reason << '\n';
   }
-  return plan.status == "solved" ? kExitOk : kExitNo;
+  return plan.status == PlanStatus::kSolved ? kExitOk : kExitNo;
 }
 
 }  // namespace

@@ -83,8 +83,8 @@ SimulationSettings Settings(const SimulateOptions& o) {
 
 int RunOnePlan(const SimulateOptions& o, const NoiseModel& noise, int trials) {
   const Plan plan = ReadPlanFile(o.plan);
-  if (plan.status != "solved") {
-    ThrowInvalidData(o.plan + ": the plan's status is '" + plan.status + "'; only a solved plan can be simulated");
+  if (plan.status != PlanStatus::kSolved) {
+    ThrowInvalidData(o.plan + ": the plan's status is '" + ToString(plan.status) + "'; only a solved plan can be simulated");
   }
   const bool bar = !o.json && trials > 1;
   const TrialsReport report = RunTrials(
@@ -97,7 +97,7 @@ int RunOnePlan(const SimulateOptions& o, const NoiseModel& noise, int trials) {
   if (o.json) {
     std::cout << TrialsJson(report) << '\n';
   } else {
-    std::cout << plan.task << " of " << plan.object_name << " in simulation: " << report.successes << "/"
+    std::cout << ToString(plan.task) << " of " << plan.object_name << " in simulation: " << report.successes << "/"
               << report.trials << " trials succeeded (" << Percent(report.successes, report.trials) << "; noise "
               << NoiseSpec(noise) << ", seed " << o.seed << ")\n";
     std::map<std::string, int> reasons;
@@ -124,10 +124,10 @@ std::vector<std::optional<PaperRow>> PaperRows(const BenchSuite& suite, const st
                      std::to_string(suite.cases.size()) + " cases (one row per case, in order)");
   }
   for (std::size_t k = 0; k < rows.size(); ++k) {
-    const bool pick = suite.cases[k].task == "pick";
+    const bool pick = suite.cases[k].task == Task::kPick;
     if ((rows[k].task == "picking") != pick) {
       ThrowInvalidData(path + ": row " + std::to_string(k + 1) + " is " + rows[k].task + ", case " +
-                       suite.cases[k].name + " is a " + suite.cases[k].task);
+                       suite.cases[k].name + " is a " + ToString(suite.cases[k].task));
     }
     out[k] = rows[k];
   }
@@ -162,7 +162,7 @@ Candidate ChoosePlan(const PlanningProblem& problem, const std::vector<std::stri
   for (const std::string& planner : planners) {
     Candidate c{PlanCase(problem, planner, seed, allow_squeeze), planner};
     if (!first) first = c;
-    if (c.plan.status != "solved") continue;
+    if (c.plan.status != PlanStatus::kSolved) continue;
     if (planners.size() == 1) return c;
     // The noise-free replay and the screening trials run side by side.
     std::vector<TrialBatch> batches{TrialBatch{c.plan, 1, NoiseModel{}, seed, settings}};
@@ -219,8 +219,8 @@ int RunSuite(const SimulateOptions& o, const NoiseModel& noise, int trials) {
         ChoosePlan(problem, planners, o.screen, noise, o.seed + 104729 * k, Settings(o), o.threads, o.allow_squeeze);
     const Plan& plan = chosen.plan;
     row.planner = chosen.planner;
-    row.plan_status = plan.status == "solved" ? "solved" : plan.status + ": " + plan.reason;
-    if (plan.status == "solved") {
+    row.plan_status = plan.status == PlanStatus::kSolved ? "solved" : std::string(ToString(plan.status)) + ": " + plan.reason;
+    if (plan.status == PlanStatus::kSolved) {
       batches.push_back(TrialBatch{plan, trials, noise, o.seed + 104729 * k, Settings(o)});
       batch_row.push_back(k);
     }

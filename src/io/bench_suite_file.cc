@@ -61,8 +61,9 @@ BenchCase ReadCase(const Field& field, const std::string& folder) {
   if (field.Has("mu_ground")) c.mu_ground = Coefficient(field.Child("mu_ground"));
   if (field.Has("mu_finger")) c.mu_finger = Coefficient(field.Child("mu_finger"));
   if (field.Has("task")) {
-    c.task = field.Child("task").Text();
-    if (c.task != "pick" && c.task != "place") field.Child("task").Fail("must be pick or place");
+    const std::string task = field.Child("task").Text();
+    if (task != ToString(Task::kPick) && task != ToString(Task::kPlace)) field.Child("task").Fail("must be pick or place");
+    c.task = task == ToString(Task::kPick) ? Task::kPick : Task::kPlace;
   }
   if (field.Has("scene")) c.scene = Resolve(folder, field.Child("scene").Text());
   if (field.Has("rest_edge")) c.rest_edge = field.Child("rest_edge").Integer();

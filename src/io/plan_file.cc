@@ -19,14 +19,14 @@ Json Point(const Vec2& p) { return Json::array({p.x(), p.y()}); }
 
 Json StepToJson(const PlanStep& step) {
   Json j;
-  j["kind"] = step.kind;
-  if (step.kind == "tip") {
-    j["type"] = step.type;
+  j["kind"] = ToString(step.kind);
+  if (step.kind == StepKind::kTip) {
+    j["type"] = ToString(step.type);
     j["pivot"] = step.pivot;
-    j["direction"] = step.direction;
+    j["direction"] = ToString(step.direction);
     j["pole"] = Point(step.pole);
-  } else if (step.kind == "regrasp") {
-    j["about"] = step.about;
+  } else if (step.kind == StepKind::kRegrasp) {
+    j["about"] = ToString(step.about);
     j["from_edge"] = step.from_edge;
     j["to_edge"] = step.to_edge;
   }
@@ -42,7 +42,7 @@ Json WaypointToJson(const Waypoint& w) {
   j["contacts"] = Json::array();
   for (const PlanContact& c : w.contacts) {
     j["contacts"].push_back(
-        Json{{"with", c.with}, {"point", Point(c.point)}, {"normal", Point(c.normal)}, {"mu", c.mu}});
+        Json{{"with", ToString(c.with)}, {"point", Point(c.point)}, {"normal", Point(c.normal)}, {"mu", c.mu}});
   }
   return j;
 }
@@ -111,6 +111,16 @@ class Reader {
     return v;
   }
 
+  /// The one of `values` whose plan-file word (ToString) is the text.
+  template <typename Enum>
+  Enum OneOf(std::initializer_list<Enum> values) const {
+    const std::string v = Text();
+    for (const Enum e : values) {
+      if (v == ToString(e)) return e;
+    }
+    Fail("unexpected value '" + v + "'");
+  }
+
  private:
   const std::string& file_;
   const Json& node_;
@@ -125,16 +135,17 @@ int SmallIndex(const Reader& r) {
 
 PlanStep ReadStep(const Reader& r) {
   PlanStep step;
-  step.kind = r["kind"].OneOf({"approach", "tip", "regrasp", "lift", "touchdown", "release"});
-  if (step.kind == "tip") {
+  step.kind = r["kind"].OneOf({StepKind::kApproach, StepKind::kTip, StepKind::kRegrasp, StepKind::kLift,
+                                StepKind::kTouchdown, StepKind::kRelease});
+  if (step.kind == StepKind::kTip) {
     r.OnlyKeys({"kind", "type", "pivot", "direction", "pole"});
-    step.type = r["type"].OneOf({"I", "II"});
+    step.type = r["type"].OneOf({TipType::kI, TipType::kII});
     step.pivot = SmallIndex(r["pivot"]);
-    step.direction = r["direction"].OneOf({"ccw", "cw"});
+    step.direction = r["direction"].OneOf({TurnDirection::kCcw, TurnDirection::kCw});
     step.pole = r["pole"].Point2();
-  } else if (step.kind == "regrasp") {
+  } else if (step.kind == StepKind::kRegrasp) {
     r.OnlyKeys({"kind", "about", "from_edge", "to_edge"});
-    step.about = r["about"].OneOf({"finger1", "finger2"});
+    step.about = r["about"].OneOf({Body::kFinger1, Body::kFinger2});
     step.from_edge = SmallIndex(r["from_edge"]);
     step.to_edge = SmallIndex(r["to_edge"]);
   } else {
@@ -160,7 +171,7 @@ Waypoint ReadWaypoint(const Reader& r) {
   for (std::size_t i = 0; i < n; ++i) {
     const Reader c = contacts[i];
     c.OnlyKeys({"with", "point", "normal", "mu"});
-    w.contacts.push_back(PlanContact{c["with"].OneOf({"ground", "finger1", "finger2"}),
+    w.contacts.push_back(PlanContact{c["with"].OneOf({Body::kGround, Body::kFinger1, Body::kFinger2}),
                                      c["point"].Point2(), c["normal"].Point2(), c["mu"].Number()});
   }
   return w;
@@ -172,8 +183,8 @@ Plan ReadPlan(const Reader& r) {
   if (r["format"].Text() != "tippick-plan") r["format"].Fail("not a tippick-plan file");
   if (r["version"].Integer() != 1) r["version"].Fail("unsupported version");
   Plan plan;
-  plan.task = r["task"].OneOf({"pick", "place"});
-  plan.status = r["status"].OneOf({"solved", "infeasible", "timeout"});
+  plan.task = r["task"].OneOf({Task::kPick, Task::kPlace});
+  plan.status = r["status"].OneOf({PlanStatus::kSolved, PlanStatus::kInfeasible, PlanStatus::kTimeout});
   plan.reason = r["reason"].Text();
   plan.planner = r["planner"].Text();
   const long long seed = r["seed"].Integer();
@@ -213,8 +224,8 @@ std::string PlanToJson(const Plan& plan) {
   Json j;
   j["format"] = "tippick-plan";
   j["version"] = 1;
-  j["task"] = plan.task;
-  j["status"] = plan.status;
+  j["task"] = ToString(plan.task);
+  j["status"] = ToString(plan.status);
   j["reason"] = plan.reason;
   j["planner"] = plan.planner;
   j["seed"] = plan.seed;

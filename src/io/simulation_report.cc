@@ -96,7 +96,7 @@ std::vector<PaperRow> ReadPaperTable(const std::string& path) {
 SimulationTotals TotalsOf(const std::vector<SimulationRow>& rows) {
   SimulationTotals t;
   for (const SimulationRow& r : rows) {
-    const bool pick = r.task == "pick";
+    const bool pick = r.task == Task::kPick;
     (pick ? t.pick_trials : t.place_trials) += r.trials;
     (pick ? t.pick_successes : t.place_successes) += r.successes;
     if (r.plan_status != "solved") ++(pick ? t.pick_cases_without_plan : t.place_cases_without_plan);
@@ -115,7 +115,7 @@ std::string SimulationCsv(const std::vector<SimulationRow>& rows) {
   for (const SimulationRow& r : rows) {
     std::string plan = r.plan_status;
     std::replace(plan.begin(), plan.end(), ',', ';');
-    out += r.name + "," + r.task + "," + r.surface + ",";
+    out += r.name + "," + ToString(r.task) + "," + r.surface + ",";
     if (r.paper) {
       out += r.paper->platform + "," + std::to_string(r.paper->trials) + "," + std::to_string(r.paper->successes) +
              "," + Percent(r.paper->successes, r.paper->trials);
@@ -161,7 +161,7 @@ std::string SimulationMarkdown(const std::vector<SimulationRow>& rows, const std
     std::replace(failures.begin(), failures.end(), ';', ' ');
     std::string plan = r.plan_status;
     std::replace(plan.begin(), plan.end(), '|', '/');
-    out += "| " + r.name + " | " + r.task + " | " + r.surface + " | " + paper + " | " +
+    out += "| " + r.name + " | " + ToString(r.task) + " | " + r.surface + " | " + paper + " | " +
            (r.trials > 0 ? std::to_string(r.successes) + "/" + std::to_string(r.trials) : "-") + " | " + failures +
            " | " + r.planner + " | " + plan + " |\n";
   }

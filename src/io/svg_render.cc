@@ -182,11 +182,11 @@ std::string StepCaption(const Plan& plan, int step) {
   std::string s = "step " + std::to_string(step);
   if (step < 0 || step >= static_cast<int>(plan.steps.size())) return s;
   const PlanStep& k = plan.steps[step];
-  s += ": " + k.kind;
-  if (k.kind == "tip") {
-    s += " (Type " + k.type + ", pivot " + std::to_string(k.pivot) + ", " + k.direction + ")";
-  } else if (k.kind == "regrasp") {
-    s += " about " + k.about + " (edge " + std::to_string(k.from_edge) + " to " +
+  s += std::string(": ") + ToString(k.kind);
+  if (k.kind == StepKind::kTip) {
+    s += std::string(" (Type ") + ToString(k.type) + ", pivot " + std::to_string(k.pivot) + ", " + ToString(k.direction) + ")";
+  } else if (k.kind == StepKind::kRegrasp) {
+    s += std::string(" about ") + ToString(k.about) + " (edge " + std::to_string(k.from_edge) + " to " +
          std::to_string(k.to_edge) + ")";
   }
   return s;
@@ -216,12 +216,12 @@ void Arrow(std::ostringstream& out, const Vec2& a, const Vec2& b, const char* co
 
 // A contact's friction cone: circular sector of half-angle atan(mu) about the inward normal.
 void Cone(std::ostringstream& out, const View& view, const PlanContact& c, double length) {
-  const bool ground = c.with == "ground";
+  const bool ground = c.with == Body::kGround;
   const char* colour = ground ? kGroundCone : kFingerCone;
   const double half = std::atan(std::max(c.mu, 0.0));
   const Vec2 apex = view.Px(c.point);
   const Vec2 tip = view.Px(c.point + length * c.normal);
-  out << "<g class=\"cone\" data-with=\"" << XmlEscape(c.with) << "\">";
+  out << "<g class=\"cone\" data-with=\"" << XmlEscape(ToString(c.with)) << "\">";
   if (half > 1e-6) {
     const Vec2 a = view.Px(c.point + length * Rotate(half, c.normal));
     const Vec2 b = view.Px(c.point + length * Rotate(-half, c.normal));
@@ -330,7 +330,7 @@ void Header(std::ostringstream& out, double width, double height) {
 
 std::string TitleLine(const Plan& plan) {
   const std::string name = plan.object_name.empty() ? "object" : plan.object_name;
-  return name + ": " + plan.task + ", planner " + plan.planner + ", " + plan.status;
+  return name + ": " + ToString(plan.task) + ", planner " + plan.planner + ", " + ToString(plan.status);
 }
 
 std::string SubtitleLine(const Plan& plan) {
@@ -410,7 +410,7 @@ std::string RenderUnsolved(const Plan& plan, const RenderOptions& options) {
   Box box;
   AddScene(plan, scene, glyphs, box);
   const View view = FitView(box, options.panel_px, 420.0);
-  std::vector<std::string> caption{"status: " + plan.status};
+  std::vector<std::string> caption{std::string("status: ") + ToString(plan.status)};
   std::string reason = plan.reason;
   if (reason.empty()) reason = plan.waypoints.empty() ? "the plan has no waypoints" : "";
   for (const std::string& line : Wrap(reason, static_cast<std::size_t>(view.draw_w / 6.6))) {
@@ -435,7 +435,7 @@ std::string RenderUnsolved(const Plan& plan, const RenderOptions& options) {
   return out.str();
 }
 
-bool ShowsMotion(const Plan& plan) { return plan.status == "solved" && !plan.waypoints.empty(); }
+bool ShowsMotion(const Plan& plan) { return plan.status == PlanStatus::kSolved && !plan.waypoints.empty(); }
 
 // Fitting every waypoint, not just the drawn ones, keeps the scale independent of how
 // many frames are asked for.

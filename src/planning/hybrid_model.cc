@@ -428,16 +428,16 @@ struct Model::Impl {
     w.fingers = {f1_W, f2_W};
     if (phase != Phase::kLifted) {
       for (const Contact& c : GroundContacts(VerticesW(pose))) {
-        w.contacts.push_back(PlanContact{"ground", c.p_W, c.n_W, c.mu});
+        w.contacts.push_back(PlanContact{Body::kGround, c.p_W, c.n_W, c.mu});
       }
     }
     if (phase != Phase::kOnlyFinger2 && phase != Phase::kResting) {
       const Contact c = FingerContact(f.f1, pose, problem.mu_finger);
-      w.contacts.push_back(PlanContact{"finger1", f1_W, c.n_W, c.mu});
+      w.contacts.push_back(PlanContact{Body::kFinger1, f1_W, c.n_W, c.mu});
     }
     if (phase != Phase::kOnlyFinger1 && phase != Phase::kResting) {
       const Contact c = FingerContact(f.f2, pose, problem.mu_finger);
-      w.contacts.push_back(PlanContact{"finger2", f2_W, c.n_W, c.mu});
+      w.contacts.push_back(PlanContact{Body::kFinger2, f2_W, c.n_W, c.mu});
     }
     if (!trace->waypoints.empty()) w.t = trace->waypoints.back().t + NominalDuration(trace->waypoints.back(), w);
     trace->min_margin = std::min(trace->min_margin, margin);
@@ -671,7 +671,7 @@ struct Model::Impl {
     const double margin = GraspedMargin(out, *f);
     if (margin < -kMarginTol) return false;
     PlanStep step;
-    step.kind = "approach";
+    step.kind = StepKind::kApproach;
     AddStep(trace, step);
     RecordAt(trace, out, *f, Phase::kBoth, margin);
     return true;
@@ -781,17 +781,17 @@ struct Model::Impl {
         const State from = StandoffHolds(*trace, next, *f) ? cur : HandOver(trace, cur, dir * phi, *f);
         // Type I while the CoM is right of the pivot, Type II once it is left.
         const bool com_right = ToWorld(next_pose, com_B).x() > pivot_W.x();
-        const char* type = com_right ? "I" : "II";
-        const char* direction = dir > 0 ? "ccw" : "cw";
+        const TipType type = com_right ? TipType::kI : TipType::kII;
+        const TurnDirection direction = dir > 0 ? TurnDirection::kCcw : TurnDirection::kCw;
         const PlanStep* last = trace->steps.empty() ? nullptr : &trace->steps.back();
         // A standoff is recorded at `from`, in the step `from` is in: before a new
         // step when only the type changes (the CoM crosses over the pivot on the way
         // to `next`).
-        const bool same_tip = last && last->kind == "tip" && last->pivot == cur.pivot && last->direction == direction;
+        const bool same_tip = last && last->kind == StepKind::kTip && last->pivot == cur.pivot && last->direction == direction;
         if (same_tip) StandOff(trace, from, next, *f, standoff_turns);
         if (!same_tip || last->type != type) {
           PlanStep step;
-          step.kind = "tip";
+          step.kind = StepKind::kTip;
           step.type = type;
           step.pivot = cur.pivot;
           step.direction = direction;
@@ -948,8 +948,8 @@ struct Model::Impl {
     }
     if (trace) {
       PlanStep step;
-      step.kind = "regrasp";
-      step.about = about_finger1 ? "finger1" : "finger2";
+      step.kind = StepKind::kRegrasp;
+      step.about = about_finger1 ? Body::kFinger1 : Body::kFinger2;
       step.from_edge = move.edge;
       step.to_edge = landing->point.edge;
       // A moving finger standing off about the staying one is already on its way
@@ -1002,7 +1002,7 @@ struct Model::Impl {
     if (trace) {
       StandBack(trace, base, *f);
       PlanStep step;
-      step.kind = "lift";
+      step.kind = StepKind::kLift;
       AddStep(trace, step);
     }
     Vec2 f1_before = ToWorld(base, f->f1.p_B), f2_before = ToWorld(base, f->f2.p_B);

@@ -34,7 +34,7 @@ class AnalyticPlanner : public ob::Planner {
   ob::PlannerStatus solve(const ob::PlannerTerminationCondition& /*ptc: it runs to its end*/) override {
     checkValidity();
     plan_ = PlanAnalytic(problem_);
-    if (plan_.status != "solved") return ob::PlannerStatus::ABORT;
+    if (plan_.status != PlanStatus::kSolved) return ob::PlannerStatus::ABORT;
     auto path = std::make_shared<oc::PathControl>(si_);
     path->append(pdef_->getStartState(0));
     pdef_->addSolutionPath(path, false, 0.0, getName());
@@ -121,7 +121,7 @@ std::vector<BenchPlannerResult> RunBenchmark(const std::string& experiment, cons
     bool have_plan = false;
     if (const auto* analytic = dynamic_cast<const AnalyticPlanner*>(p.get())) {
       plan = analytic->plan();
-      have_plan = plan.status == "solved";
+      have_plan = plan.status == PlanStatus::kSolved;
       if (have_plan) {
         have_plan = VerifyPlan(plan).valid && CollisionWorld(problem.scene).FirstCollision(plan, problem.gripper_body).empty();
       }
@@ -136,7 +136,7 @@ std::vector<BenchPlannerResult> RunBenchmark(const std::string& experiment, cons
     run["verified BOOLEAN"] = have_plan ? "1" : "0";
     if (have_plan) {
       int regrasps = 0;
-      for (const PlanStep& s : plan.steps) regrasps += s.kind == "regrasp";
+      for (const PlanStep& s : plan.steps) regrasps += s.kind == StepKind::kRegrasp;
       run["steps INTEGER"] = std::to_string(plan.steps.size());
       run["regrasps INTEGER"] = std::to_string(regrasps);
       run["waypoints INTEGER"] = std::to_string(plan.waypoints.size());

@@ -502,7 +502,7 @@ std::string HybridSetup::ToPlan(const oc::PathControl& path, bool simplify, Plan
   replay(ops, &trace);
   plan->steps = trace.steps;
   plan->waypoints = trace.waypoints;
-  if (model.problem().task == "place") ReverseIntoPlace(*plan);
+  if (model.problem().task == Task::kPlace) ReverseIntoPlace(*plan);
   SlowStopsNearBalance(plan);
   const VerifyReport report = VerifyPlan(*plan);
   if (!report.valid) return "internal error: the plan failed verification: " + report.violation;
@@ -554,13 +554,13 @@ Plan PlanOmpl(const PlanningProblem& problem, const OmplPlannerOptions& options,
     return p;
   };
   if (setup.start_count() == 0) {
-    plan.status = "infeasible";
+    plan.status = PlanStatus::kInfeasible;
     plan.reason = "no stable resting edge of the object is clear of the obstacles";
     return finish(plan);
   }
   if (problem.arm && setup.grasped_start_count() == 0) {
     // With the arm the approach can only make the grasps GraspedStartStates lists.
-    plan.status = "infeasible";
+    plan.status = PlanStatus::kInfeasible;
     plan.reason = "the arm can make no valid grasp on the resting object: it holds finger 1 " +
                   omplx::Num(problem.arm->link_a * 1000) + " mm from its motor axis, and no boundary point there " +
                   "takes a grasp at delta " + omplx::Num(problem.gripper.delta * 1000) +
@@ -575,7 +575,7 @@ Plan PlanOmpl(const PlanningProblem& problem, const OmplPlannerOptions& options,
   const double search_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - search_start).count();
   if (info) info->search_time_s = search_time;
   if (!ss.haveExactSolutionPath()) {
-    plan.status = "timeout";
+    plan.status = PlanStatus::kTimeout;
     plan.reason = "ompl:" + options.planner + " found no pick in " + omplx::Num(options.time_limit) + " s";
     if (problem.arm) {
       plan.reason += " within the arm's reach (" + std::to_string(setup.grasped_start_count()) +
@@ -585,7 +585,7 @@ Plan PlanOmpl(const PlanningProblem& problem, const OmplPlannerOptions& options,
   }
   const std::string failure = setup.ToPlan(ss.getSolutionPath(), options.simplify, &plan, info);
   if (!failure.empty()) {
-    plan.status = "infeasible";
+    plan.status = PlanStatus::kInfeasible;
     plan.reason = failure;
     plan.steps.clear();
     plan.waypoints.clear();

@@ -11,7 +11,43 @@
 
 namespace tippick {
 
-const PlanContact* FindContact(const Waypoint& w, const std::string& with) {
+const char* ToString(Task task) { return task == Task::kPick ? "pick" : "place"; }
+
+const char* ToString(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kSolved: return "solved";
+    case PlanStatus::kInfeasible: return "infeasible";
+    case PlanStatus::kTimeout: return "timeout";
+  }
+  return "?";
+}
+
+const char* ToString(StepKind kind) {
+  switch (kind) {
+    case StepKind::kApproach: return "approach";
+    case StepKind::kTip: return "tip";
+    case StepKind::kRegrasp: return "regrasp";
+    case StepKind::kLift: return "lift";
+    case StepKind::kTouchdown: return "touchdown";
+    case StepKind::kRelease: return "release";
+  }
+  return "?";
+}
+
+const char* ToString(TipType type) { return type == TipType::kI ? "I" : "II"; }
+
+const char* ToString(TurnDirection direction) { return direction == TurnDirection::kCcw ? "ccw" : "cw"; }
+
+const char* ToString(Body body) {
+  switch (body) {
+    case Body::kGround: return "ground";
+    case Body::kFinger1: return "finger1";
+    case Body::kFinger2: return "finger2";
+  }
+  return "?";
+}
+
+const PlanContact* FindContact(const Waypoint& w, Body with) {
   for (const PlanContact& c : w.contacts)
     if (c.with == with) return &c;
   return nullptr;
@@ -54,7 +90,7 @@ void ValidateProblem(const PlanningProblem& p) {
   if (!(std::isfinite(p.mu_finger) && p.mu_finger >= 0)) ThrowInvalidData("finger friction must be >= 0");
   if (!(std::isfinite(p.gravity) && p.gravity > 0)) ThrowInvalidData("gravity must be > 0");
   if (!std::isfinite(p.scene.start_x)) ThrowInvalidData("start x must be finite");
-  if (p.task != "pick" && p.task != "place") ThrowInvalidData("task must be pick or place");
+  if (p.task != Task::kPick && p.task != Task::kPlace) ThrowInvalidData("task must be pick or place");
   if (p.arm) {
     const DdArm& arm = *p.arm;
     if (!(std::isfinite(arm.link_a) && arm.link_a > 0)) ThrowInvalidData("the arm's link_a must be > 0 m");
@@ -90,10 +126,10 @@ void ReverseIntoPlace(Plan& plan) {
   const int nsteps = static_cast<int>(plan.steps.size());
   std::vector<PlanStep> steps(plan.steps.rbegin(), plan.steps.rend());
   for (PlanStep& s : steps) {
-    if (s.kind == "approach") s.kind = "release";
-    else if (s.kind == "lift") s.kind = "touchdown";
-    else if (s.kind == "tip") s.direction = s.direction == "ccw" ? "cw" : "ccw";
-    else if (s.kind == "regrasp") std::swap(s.from_edge, s.to_edge);
+    if (s.kind == StepKind::kApproach) s.kind = StepKind::kRelease;
+    else if (s.kind == StepKind::kLift) s.kind = StepKind::kTouchdown;
+    else if (s.kind == StepKind::kTip) s.direction = s.direction == TurnDirection::kCcw ? TurnDirection::kCw : TurnDirection::kCcw;
+    else if (s.kind == StepKind::kRegrasp) std::swap(s.from_edge, s.to_edge);
   }
   std::vector<Waypoint> waypoints(plan.waypoints.rbegin(), plan.waypoints.rend());
   const double total = plan.waypoints.empty() ? 0.0 : plan.waypoints.back().t;
@@ -103,7 +139,7 @@ void ReverseIntoPlace(Plan& plan) {
   }
   if (!waypoints.empty()) {
     std::vector<PlanContact>& last = waypoints.back().contacts;
-    last.erase(std::remove_if(last.begin(), last.end(), [](const PlanContact& c) { return c.with != "ground"; }),
+    last.erase(std::remove_if(last.begin(), last.end(), [](const PlanContact& c) { return c.with != Body::kGround; }),
                last.end());
   }
   plan.steps = std::move(steps);

@@ -13,7 +13,7 @@ namespace {
 // The waypoint's contacts with the ground and with the fingers.
 void SplitContacts(const Waypoint& w, std::vector<Contact>* ground, std::vector<Contact>* fingers) {
   for (const PlanContact& c : w.contacts) {
-    (c.with == "ground" ? ground : fingers)->push_back(Contact{c.point, c.normal, c.mu});
+    (c.with == Body::kGround ? ground : fingers)->push_back(Contact{c.point, c.normal, c.mu});
   }
 }
 

@@ -15,7 +15,7 @@ namespace {
 std::optional<Vec2> OnePivot(const Waypoint& w) {
   std::optional<Vec2> pivot;
   for (const PlanContact& c : w.contacts) {
-    if (c.with != "ground") continue;
+    if (c.with != Body::kGround) continue;
     if (pivot) return std::nullopt;
     pivot = c.point;
   }
@@ -46,14 +46,14 @@ std::optional<Turn> TurnAbout(const Plan& plan, std::size_t k) {
 // about the pivot.
 bool Catches(const Waypoint& w, const Vec2& pivot, double sign) {
   for (const PlanContact& c : w.contacts) {
-    if (c.with != "ground" && Cross(c.point - pivot, c.normal) * sign < 0) return true;
+    if (c.with != Body::kGround && Cross(c.point - pivot, c.normal) * sign < 0) return true;
   }
   return false;
 }
 
 // A finger listed on the object at one waypoint and not at the other.
 bool ChangesFingerContact(const Waypoint& a, const Waypoint& b) {
-  for (const char* finger : {"finger1", "finger2"})
+  for (const Body finger : {Body::kFinger1, Body::kFinger2})
     if ((FindContact(a, finger) == nullptr) != (FindContact(b, finger) == nullptr)) return true;
   return false;
 }

@@ -56,7 +56,7 @@ class PlanChecker {
   }
 
   std::optional<Violation> CheckPlanLevel() {
-    if (plan_.status != "solved") return Violation{"plan", "status is '" + plan_.status + "': " + plan_.reason};
+    if (plan_.status != PlanStatus::kSolved) return Violation{"plan", "status is '" + std::string(ToString(plan_.status)) + "': " + plan_.reason};
     if (!(plan_.mass > 0.0)) return Violation{"plan", "mass " + Num(plan_.mass) + " is not > 0"};
     if (!(plan_.delta > 0.0)) return Violation{"plan", "delta " + Num(plan_.delta) + " is not > 0"};
     if (!(plan_.finger_radius >= 0.0)) return Violation{"plan", "finger_radius is negative"};
@@ -168,19 +168,19 @@ class PlanChecker {
         if (inside) return std::nullopt;
       }
     }
-    return Violation{"2", c.with + " normal " + Pt(c.normal) + " at " + Pt(c.point) +
+    return Violation{"2", std::string(ToString(c.with)) + " normal " + Pt(c.normal) + " at " + Pt(c.point) +
                               " is not the inward normal of the boundary there"};
   }
 
   std::optional<Violation> CheckContact(const Waypoint& w, const std::vector<Vec2>& verts,
                                         const PlanContact& c) const {
     if (std::abs(c.normal.norm() - 1.0) > tol_.normal) {
-      return Violation{"2", c.with + " normal " + Pt(c.normal) + " is not a unit vector"};
+      return Violation{"2", std::string(ToString(c.with)) + " normal " + Pt(c.normal) + " is not a unit vector"};
     }
-    const bool ground = c.with == "ground";
+    const bool ground = c.with == Body::kGround;
     const double mu_allowed = ground ? plan_.mu_ground : plan_.mu_finger;
     if (!(c.mu >= 0.0) || c.mu > mu_allowed + 1e-12) {
-      return Violation{"2", c.with + " contact mu " + Num(c.mu) + " exceeds the plan's friction " +
+      return Violation{"2", std::string(ToString(c.with)) + " contact mu " + Num(c.mu) + " exceeds the plan's friction " +
                                 Num(mu_allowed)};
     }
     if (ground) {
@@ -198,16 +198,16 @@ class PlanChecker {
       }
       return std::nullopt;
     }
-    const int finger = c.with == "finger1" ? 0 : 1;
+    const int finger = c.with == Body::kFinger1 ? 0 : 1;
     const double off = (c.point - w.fingers[finger]).norm();
     if (off > tol_.length) {
-      return Violation{"2", c.with + " contact at " + Pt(c.point) + " is " + Num(off) +
+      return Violation{"2", std::string(ToString(c.with)) + " contact at " + Pt(c.point) + " is " + Num(off) +
                                 " m from the finger at " + Pt(w.fingers[finger])};
     }
     const Vec2 p_B = ToBody(w, c.point);
     if (polygon_->BoundaryFartherThan(p_B, tol_.length)) {
       const double gap = polygon_->BoundaryDistance(p_B);
-      return Violation{"2", c.with + " contact at " + Pt(c.point) + " is " + Num(gap) +
+      return Violation{"2", std::string(ToString(c.with)) + " contact at " + Pt(c.point) + " is " + Num(gap) +
                                 " m off the object's boundary"};
     }
     return CheckFingerNormal(w, c);
@@ -225,8 +225,8 @@ class PlanChecker {
     const std::vector<Vec2> verts = WorldVertices(w);
     int finger_contacts[2] = {0, 0};
     for (const PlanContact& c : w.contacts) {
-      if (c.with != "ground" && ++finger_contacts[c.with == "finger1" ? 0 : 1] > 1) {
-        return Violation{"2", c.with + " is listed twice"};
+      if (c.with != Body::kGround && ++finger_contacts[c.with == Body::kFinger1 ? 0 : 1] > 1) {
+        return Violation{"2", std::string(ToString(c.with)) + " is listed twice"};
       }
       if (auto v = CheckContact(w, verts, c)) return v;
     }
@@ -302,24 +302,24 @@ class PlanChecker {
   // A pick starts resting on an edge; a place starts with the object held in the air.
   std::optional<Violation> CheckStart() const {
     const Waypoint& w = plan_.waypoints.front();
-    if (plan_.task == "pick") return CheckResting(w, "start");
+    if (plan_.task == Task::kPick) return CheckResting(w, "start");
     for (const PlanContact& c : w.contacts) {
-      if (c.with == "ground") return Violation{"start", "a place must start with the object held, off the ground"};
+      if (c.with == Body::kGround) return Violation{"start", "a place must start with the object held, off the ground"};
     }
     return std::nullopt;
   }
 
   std::optional<Violation> CheckEnd() const {
     const Waypoint& w = plan_.waypoints.back();
-    if (plan_.task == "place") {
+    if (plan_.task == Task::kPlace) {
       for (const PlanContact& c : w.contacts) {
-        if (c.with != "ground") return Violation{"end", "a placed object still touches " + c.with};
+        if (c.with != Body::kGround) return Violation{"end", "a placed object still touches " + std::string(ToString(c.with))};
       }
       return CheckResting(w, "end");
     }
     bool finger_under = false;
     for (const PlanContact& c : w.contacts) {
-      if (c.with == "ground") return Violation{"end", "the lifted object still has a ground contact"};
+      if (c.with == Body::kGround) return Violation{"end", "the lifted object still has a ground contact"};
       // The gravity-loaded finger: its normal within its friction cone around vertical.
       const double tilt = std::abs(AngleBetween(Vec2(0, 1), c.normal));
       if (tilt <= std::atan(c.mu) + 1e-9) finger_under = true;

@@ -190,7 +190,7 @@ std::string NoiseSpec(const NoiseModel& noise) {
 
 Vec2 PlacementTangent(const Plan& plan) {
   if (!plan.waypoints.empty()) {
-    if (const PlanContact* c = FindContact(plan.waypoints.front(), "finger1"))
+    if (const PlanContact* c = FindContact(plan.waypoints.front(), Body::kFinger1))
       return Vec2(c->normal.y(), -c->normal.x()).normalized();
   }
   return Vec2(1.0, 0.0);

@@ -65,9 +65,9 @@ std::optional<double> TouchingTurn(const Plan& plan, const Polygon& polygon, con
 
 GuardedPlacement GuardedApproach(const Plan& plan, const Vec2& offset) {
   // A place starts with the object already held: there is no approach to guard.
-  if (offset.isZero(0.0) || plan.waypoints.empty() || plan.task != "pick") return {offset, 0.0};
+  if (offset.isZero(0.0) || plan.waypoints.empty() || plan.task != Task::kPick) return {offset, 0.0};
   const Waypoint& w = plan.waypoints.front();
-  if (!FindContact(w, "finger1") || !FindContact(w, "finger2")) return {offset, 0.0};
+  if (!FindContact(w, Body::kFinger1) || !FindContact(w, Body::kFinger2)) return {offset, 0.0};
   const Polygon polygon(plan.polygon);
   if (const std::optional<double> turn = TouchingTurn(plan, polygon, offset)) return {offset, *turn};
   // Finger 2 clear of the object with no touch near: the fingers miss, as placed.
@@ -88,7 +88,7 @@ namespace {
 // per waypoint): it holds while the finger (`name`) stays on that contact, fades out over
 // the stretch after where it touches nothing (its next swing), and is gone from its next
 // landing on, the plan's own landing; kept to the end if it never lands again.
-void AddTurn(const Plan& plan, const std::string& name, std::size_t from, double turn, std::vector<double>& turns) {
+void AddTurn(const Plan& plan, Body name, std::size_t from, double turn, std::vector<double>& turns) {
   const std::size_t n = turns.size();
   std::size_t k = from;
   while (k < n && FindContact(plan.waypoints[k], name)) turns[k++] += turn;
@@ -139,8 +139,8 @@ void SwingAboutCentres(const Plan& plan, const std::vector<std::array<bool, 2>>&
   for (std::size_t a = 0; a + 1 < n; ++a) {
     const auto index = static_cast<std::size_t>(plan.waypoints[a + 1].step);
     const PlanStep* step = index < plan.steps.size() ? &plan.steps[index] : nullptr;
-    if (!step || step->kind != "regrasp" || (step->about != "finger1" && step->about != "finger2")) continue;
-    const std::size_t stay = step->about == "finger1" ? 0 : 1, move = 1 - stay;
+    if (!step || step->kind != StepKind::kRegrasp || (step->about != Body::kFinger1 && step->about != Body::kFinger2)) continue;
+    const std::size_t stay = step->about == Body::kFinger1 ? 0 : 1, move = 1 - stay;
     if (!anchored[a][move] || anchored[a + 1][move]) continue;  // a: the swing's last placed waypoint
     std::size_t b = a + 1;
     while (b < n && !anchored[b][move]) ++b;
@@ -184,7 +184,7 @@ std::vector<std::array<Vec2, 2>> FingerCentres(const Plan& plan, const Vec2& off
   std::vector<std::array<Vec2, 2>> centres(n);
   std::vector<std::array<bool, 2>> anchored(n, {false, false});  // placed by a contact or a standoff
   for (int i = 0; i < 2; ++i) {
-    const std::string name = i == 0 ? "finger1" : "finger2";
+    const Body name = FingerBody(i);
     // Finger 2's guarded turn, from its first contact on (GuardedApproach gives a
     // turn only when waypoint 0 lists it).
     std::vector<double> rotation(n, 0.0);
@@ -196,7 +196,7 @@ std::vector<std::array<Vec2, 2>> FingerCentres(const Plan& plan, const Vec2& off
       // A regrasp's swing passes faces and corners on its way: it runs whole from the
       // contact it leaves to the one it lands on (SwingAboutCentres; a displacement off
       // a corner it passes near its landing would swing the finger's surface through it).
-      const bool swing = step < plan.steps.size() && plan.steps[step].kind == "regrasp";
+      const bool swing = step < plan.steps.size() && plan.steps[step].kind == StepKind::kRegrasp;
       if (const PlanContact* c = FindContact(w, name)) {
         shift[k] = -(plan.finger_radius + clearance) * Rotate(rotation[k], c->normal.normalized());
       } else if (const std::optional<Vec2> away =
@@ -240,7 +240,7 @@ std::vector<int> GroundVertices(const Plan& plan, const Waypoint& w) {
   std::vector<int> out;
   const Pose2 inv = PoseOf(w.object_pose).Inverse();
   for (const PlanContact& c : w.contacts) {
-    if (c.with != "ground") continue;
+    if (c.with != Body::kGround) continue;
     const Vec2 p_B = inv.Apply(c.point);
     int best = -1;
     double best_d = 1e-4;
@@ -290,7 +290,7 @@ class PlanTrack {
   // A guarded landing at waypoint `land` turned finger i on by `turn` about the other.
   void TurnFingerFrom(int i, std::size_t land, double turn) {
     std::vector<double> turns(turn_.size(), 0.0);
-    AddTurn(plan_, i == 0 ? "finger1" : "finger2", land, turn, turns);
+    AddTurn(plan_, FingerBody(i), land, turn, turns);
     for (std::size_t k = 0; k < turns.size(); ++k) turn_[k][static_cast<std::size_t>(i)] += turns[k];
   }
   Vec2 CentreAt(std::size_t k, int i) const { return centres_[k][static_cast<std::size_t>(i)]; }
@@ -351,7 +351,7 @@ std::vector<std::array<Vec2, 2>> ReplayCentres(const Plan& plan, const PhysicalP
 // SceneOfPlan with the replay's finger centres already known.
 SceneSpec SceneWithCentres(const Plan& plan, const PhysicalPerturbation& perturbation,
                            const std::vector<std::array<Vec2, 2>>& centres) {
-  if (plan.status != "solved" || plan.waypoints.empty())
+  if (plan.status != PlanStatus::kSolved || plan.waypoints.empty())
     ThrowInvalidData("simulation: the plan is not solved or has no waypoints");
   if (!(perturbation.mass_scale > 0) || !(perturbation.mu_ground_scale >= 0) || !(perturbation.force_sensing_scale > 0) ||
       !(perturbation.mu_finger_scale >= 0))
@@ -385,7 +385,7 @@ SimulationResult SimulatePlan(const Plan& plan, const SimulationSettings& settin
   PhysicsScene scene(spec, settings);
   PlanTrack track(plan, std::move(centres));
   const std::vector<Vec2> hull = ConvexHull(plan.polygon);
-  const bool place = plan.task == "place";
+  const bool place = plan.task == Task::kPlace;
 
   const double plan_start = settings.settle_time;
   // Both move on by the time the plan waits at guarded landings (below).
@@ -413,16 +413,16 @@ SimulationResult SimulatePlan(const Plan& plan, const SimulationSettings& settin
     const Waypoint& before = plan.waypoints[k - 1];
     const auto s_k = static_cast<std::size_t>(w.step);
     if (s_k >= plan.steps.size()) continue;
-    if (plan.steps[s_k].kind == "regrasp" && FindContact(w, "finger2") && !FindContact(before, "finger2")) {
+    if (plan.steps[s_k].kind == StepKind::kRegrasp && FindContact(w, Body::kFinger2) && !FindContact(before, Body::kFinger2)) {
       const double swing = Cross(before.fingers[1] - before.fingers[0], w.fingers[1] - w.fingers[0]);
       landings.push_back(Landing{k, 1, swing >= 0 ? 1.0 : -1.0, false});
     }
     // The lift's first waypoint off the ground: guarded at the last one on it, each
     // listed finger turning the way whose velocity has a positive dot with its contact
     // normal (into the object).
-    if (plan.steps[s_k].kind == "lift" && !FindContact(w, "ground") && FindContact(before, "ground")) {
+    if (plan.steps[s_k].kind == StepKind::kLift && !FindContact(w, Body::kGround) && FindContact(before, Body::kGround)) {
       for (int f = 0; f < 2; ++f) {
-        const PlanContact* c = FindContact(w, f == 0 ? "finger1" : "finger2");
+        const PlanContact* c = FindContact(w, FingerBody(f));
         if (!c) continue;
         const Vec2 arm = w.fingers[static_cast<std::size_t>(f)] - w.fingers[static_cast<std::size_t>(1 - f)];
         landings.push_back(Landing{k - 1, f, Cross(arm, c->normal) >= 0 ? 1.0 : -1.0, true});
@@ -483,7 +483,10 @@ SimulationResult SimulatePlan(const Plan& plan, const SimulationSettings& settin
     if (n % check_every != 0) continue;
 
     const int step = track.step();
-    const std::string& kind = plan.steps.empty() ? std::string() : plan.steps[static_cast<std::size_t>(std::clamp(step, 0, int(plan.steps.size()) - 1))].kind;
+    const PlanStep* current =
+        plan.steps.empty() ? nullptr
+                           : &plan.steps[static_cast<std::size_t>(std::clamp(step, 0, int(plan.steps.size()) - 1))];
+    const std::string kind_name = current ? ToString(current->kind) : "";
     const Vec3 pose3 = scene.ObjectPose();
     if (!pose3.allFinite()) {
       fail(FailureReason::kKnockedOver, "the simulation diverged", step);
@@ -568,7 +571,7 @@ SimulationResult SimulatePlan(const Plan& plan, const SimulationSettings& settin
     result.max_tracking_error = std::max(result.max_tracking_error, error);
     if (pivot_slip > settings.pivot_slip_limit && t < plan_end) {
       fail(FailureReason::kSlidAtPivot,
-           "a ground contact slid " + Mm(pivot_slip) + " during " + kind, step);
+           "a ground contact slid " + Mm(pivot_slip) + " during " + kind_name, step);
       break;
     }
     // The pose is tracked while the ground has a part in holding the object. While the
@@ -577,12 +580,12 @@ SimulationResult SimulatePlan(const Plan& plan, const SimulationSettings& settin
     // without a finger moving on the object (and a place starts held).
     const bool tracked = t <= plan_end && !track.Held();
     if (error > settings.track_limit && tracked) {
-      std::string what = "the object is " + Mm(error) + " off its planned pose during " + kind;
+      std::string what = "the object is " + Mm(error) + " off its planned pose during " + kind_name;
       if (!touched)
         fail(FailureReason::kFingersMissed, what + " and no finger has touched it", step);
-      else if (kind == "regrasp")
+      else if (current && current->kind == StepKind::kRegrasp)
         fail(FailureReason::kDroppedInRegrasp, what, step);
-      else if (kind == "lift")
+      else if (current && current->kind == StepKind::kLift)
         fail(FailureReason::kSlippedOutOfGrasp, what, step);
       else
         fail(FailureReason::kKnockedOver, what, step);

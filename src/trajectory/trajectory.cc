@@ -176,7 +176,7 @@ std::string Rad(double radians) { return Format("%.3f", radians) + " rad"; }
 std::string StepLabel(const Plan& plan, int waypoint) {
   const int step = plan.waypoints[waypoint].step;
   return "waypoint " + std::to_string(waypoint) + " (step " + std::to_string(step) + ", " +
-         plan.steps[step].kind + ")";
+         ToString(plan.steps[step].kind) + ")";
 }
 
 // Moves a whole joint path by 2 pi k so that it fits the joint's range, or if nothing
@@ -203,7 +203,7 @@ void FitBranch(std::vector<Eigen::VectorXd>& q, Eigen::Index joint, const JointL
 std::optional<std::string> PlaceArm(DdArm& arm, const Plan& plan) {
   if (arm.base != ArmBasePlacement::kFirstTipPole) return std::nullopt;
   for (const PlanStep& step : plan.steps) {
-    if (step.kind == "tip") {
+    if (step.kind == StepKind::kTip) {
       arm.p_WB = step.pole;
       return std::nullopt;
     }
@@ -267,8 +267,8 @@ std::optional<ArmProblem> JointPath(const Plan& plan, const std::vector<EndEffec
                  " (tolerance " + Mm(arm.reach_tolerance) + "); " + std::to_string(out_of_reach) +
                  " of " + std::to_string(n) + " waypoints are out of reach, the worst by " +
                  Mm(std::abs(reach_error[worst])) + " at " + StepLabel(plan, worst);
-    const std::string& kind = plan.steps[plan.waypoints[first].step].kind;
-    if (kind == "lift" || kind == "touchdown") {
+    const StepKind kind = plan.steps[plan.waypoints[first].step].kind;
+    if (kind == StepKind::kLift || kind == StepKind::kTouchdown) {
       out.reason +=
           "; this arm moves finger 1 only on a circle about its motor axis, so it "
           "cannot lift straight up";
@@ -472,8 +472,8 @@ PlanTrajectory TimePlan(const Plan& plan, const EndEffectorLimits& limits,
                         const std::optional<DdArm>& arm) {
   PlanTrajectory out;
   out.delta = plan.delta;
-  if (plan.status != "solved") {
-    out.reason = "the plan's status is '" + plan.status + "'" +
+  if (plan.status != PlanStatus::kSolved) {
+    out.reason = "the plan's status is '" + std::string(ToString(plan.status)) + "'" +
                  (plan.reason.empty() ? std::string() : " (" + plan.reason + ")") +
                  "; only a solved plan has a motion to time";
     return out;

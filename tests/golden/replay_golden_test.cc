@@ -33,7 +33,7 @@ void CheckReplay(const Plan& plan, const GoldenReplay& golden) {
 TEST_CASE("Golden replays: noise-free replays of analytic plans end in the recorded state", "[golden]") {
   CheckReplay(test::BundledPlan("cylinder", 0.0505, "rubber"), {"cylinder rubber pick", 14985345530652918174u, 15956});
   CheckReplay(test::BundledPlan("water_bottle", 0.0405, "carpet"), {"water bottle carpet pick", 15770930387540909671u, 36212});
-  CheckReplay(test::BundledPlan("potato_chip_carton", 0.0605, "rubber", "place"),
+  CheckReplay(test::BundledPlan("potato_chip_carton", 0.0605, "rubber", Task::kPlace),
               {"potato chip carton rubber place", 17808684774098146428u, 23272});
 }
 

@@ -30,12 +30,12 @@ Plan TippedBoxPlan(int tip_waypoints = 10) {
   plan.mu_ground = 0.6;
   plan.mu_finger = 0.5;
   PlanStep approach;
-  approach.kind = "approach";
+  approach.kind = StepKind::kApproach;
   PlanStep tip;
-  tip.kind = "tip";
-  tip.type = "I";
+  tip.kind = StepKind::kTip;
+  tip.type = TipType::kI;
   tip.pivot = 0;
-  tip.direction = "ccw";
+  tip.direction = TurnDirection::kCcw;
   plan.steps = {approach, tip};
   for (int i = 0; i <= tip_waypoints; ++i) {
     const double theta = (10.0 * kPi / 180.0) * i / tip_waypoints;
@@ -45,10 +45,10 @@ Plan TippedBoxPlan(int tip_waypoints = 10) {
     w.object_pose = Vec3(0, 0, theta);
     w.fingers = {ToWorld(w.object_pose, Vec2(0, 0.03)), ToWorld(w.object_pose, Vec2(0.1, 0.03))};
     const Vec2 inward_left(std::cos(theta), std::sin(theta));
-    w.contacts.push_back({"ground", Vec2(0, 0), Vec2(0, 1), plan.mu_ground});
-    if (i == 0) w.contacts.push_back({"ground", Vec2(0.1, 0), Vec2(0, 1), plan.mu_ground});
-    w.contacts.push_back({"finger1", w.fingers[0], inward_left, plan.mu_finger});
-    w.contacts.push_back({"finger2", w.fingers[1], -inward_left, plan.mu_finger});
+    w.contacts.push_back({Body::kGround, Vec2(0, 0), Vec2(0, 1), plan.mu_ground});
+    if (i == 0) w.contacts.push_back({Body::kGround, Vec2(0.1, 0), Vec2(0, 1), plan.mu_ground});
+    w.contacts.push_back({Body::kFinger1, w.fingers[0], inward_left, plan.mu_finger});
+    w.contacts.push_back({Body::kFinger2, w.fingers[1], -inward_left, plan.mu_finger});
     plan.waypoints.push_back(w);
   }
   return plan;
@@ -332,7 +332,7 @@ TEST_CASE("A long plan's animation is decimated and stays small", "[render]") {
 
 TEST_CASE("A plan that is not solved renders one panel with its reason", "[render]") {
   Plan plan = TippedBoxPlan();
-  plan.status = "infeasible";
+  plan.status = PlanStatus::kInfeasible;
   plan.reason = "no antipodal pair at delta < 0.1 m & mu 0.5";
   plan.steps.clear();
   plan.waypoints.clear();

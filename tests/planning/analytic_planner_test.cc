@@ -27,7 +27,7 @@ VerifyReport VerifyRoundTrip(const Plan& plan) {
   return VerifyPlan(ParsePlanJson(PlanToJson(plan), "plan.json"));
 }
 
-int CountSteps(const Plan& plan, const std::string& kind) {
+int CountSteps(const Plan& plan, StepKind kind) {
   int n = 0;
   for (const PlanStep& s : plan.steps) n += s.kind == kind;
   return n;
@@ -40,10 +40,10 @@ ObjectModel Container() {
 
 TEST_CASE("the beverage container: tip, regrasp, lift; dense and verified", "[planner]") {
   const Plan plan = PlanAnalytic(MakeProblem(Container(), 0.06));
-  REQUIRE(plan.status == "solved");
-  CHECK(plan.steps.front().kind == "approach");
-  CHECK(plan.steps.back().kind == "lift");
-  CHECK(CountSteps(plan, "tip") >= 1);
+  REQUIRE(plan.status == PlanStatus::kSolved);
+  CHECK(plan.steps.front().kind == StepKind::kApproach);
+  CHECK(plan.steps.back().kind == StepKind::kLift);
+  CHECK(CountSteps(plan, StepKind::kTip) >= 1);
   const VerifyReport report = VerifyRoundTrip(plan);
   INFO(report.violation);
   CHECK(report.valid);
@@ -65,7 +65,7 @@ TEST_CASE("the beverage container: tip, regrasp, lift; dense and verified", "[pl
   // Tipping about a pole on the pivot: the pivot vertex stays put while it tips.
   for (const Waypoint& w : plan.waypoints) {
     const PlanStep& step = plan.steps[static_cast<std::size_t>(w.step)];
-    if (step.kind != "tip") continue;
+    if (step.kind != StepKind::kTip) continue;
     const Vec2 pivot = ToWorld(w.object_pose, plan.polygon[static_cast<std::size_t>(step.pivot)]);
     CHECK((pivot - step.pole).norm() < 1e-9);
   }
@@ -75,7 +75,7 @@ TEST_CASE("a rigid hold lifts the container by exactly the lift height", "[plann
   PlanningProblem problem = MakeProblem(Container(), 0.06);
   problem.gripper.hold_stiffness = INFINITY;
   const Plan plan = PlanAnalytic(problem);
-  REQUIRE(plan.status == "solved");
+  REQUIRE(plan.status == PlanStatus::kSolved);
   const Waypoint& last = plan.waypoints.back();
   const HeldHeights lowest = LowestHeld(plan, last.object_pose, 0.5 * (last.fingers[0] + last.fingers[1]), INFINITY);
   CHECK(lowest.held == Approx(0.020).margin(1e-9));
@@ -109,7 +109,7 @@ TEST_CASE("an idle finger standing off moves at most 2 mm between waypoints", "[
   const ObjectModel carton =
       ReadObjectFile(std::string(TIPPICK_SOURCE_DATA_DIR) + "/objects/milk_carton.yaml", surfaces);
   const Plan plan = PlanAnalytic(MakeProblem(carton, 0.0705, surfaces.at("rubber"), carton.mu_finger.value_or(0.5)));
-  REQUIRE(plan.status == "solved");
+  REQUIRE(plan.status == PlanStatus::kSolved);
   int standing_off = 0;
   for (std::size_t k = 1; k < plan.waypoints.size(); ++k) {
     const Waypoint& a = plan.waypoints[k - 1];
@@ -118,7 +118,7 @@ TEST_CASE("an idle finger standing off moves at most 2 mm between waypoints", "[
     CHECK(std::abs(b.object_pose.z() - a.object_pose.z()) <= M_PI / 180 + 1e-12);
     CHECK((b.object_pose.head<2>() - a.object_pose.head<2>()).norm() <= 0.002 + 1e-12);
     for (int f = 0; f < 2; ++f) CHECK((b.fingers[f] - a.fingers[f]).norm() <= 0.002 + 1e-12);
-    standing_off += plan.steps[static_cast<std::size_t>(b.step)].kind == "tip" && b.contacts.size() == 2;
+    standing_off += plan.steps[static_cast<std::size_t>(b.step)].kind == StepKind::kTip && b.contacts.size() == 2;
   }
   CHECK(standing_off > 10);  // ground and one finger at these tip waypoints
 }
@@ -131,7 +131,7 @@ double DistanceFromObject(const Plan& plan, const Waypoint& w, const Vec2& p_W) 
   return polygon.ContainsStrictly(p_B, 0.0) ? -d : d;
 }
 
-bool Lists(const Waypoint& w, const std::string& with) {
+bool Lists(const Waypoint& w, Body with) {
   for (const PlanContact& c : w.contacts)
     if (c.with == with) return true;
   return false;
@@ -145,17 +145,17 @@ TEST_CASE("while tipping, the finger the object does not need stands off its fac
   AnalyticPlannerOptions options;
   AnalyticPlanInfo info;
   const Plan plan = PlanAnalytic(MakeProblem(carton, 0.0705), options, &info);
-  REQUIRE(plan.status == "solved");
+  REQUIRE(plan.status == PlanStatus::kSolved);
   REQUIRE(info.squeeze_free);
   CHECK(VerifyRoundTrip(plan).valid);
   int standing_off = 0, tip_waypoints = 0;
   for (std::size_t k = 0; k < plan.waypoints.size(); ++k) {
     const Waypoint& w = plan.waypoints[k];
-    const std::string& kind = plan.steps[static_cast<std::size_t>(w.step)].kind;
-    if (kind != "tip" && kind != "approach") continue;
+    const StepKind kind = plan.steps[static_cast<std::size_t>(w.step)].kind;
+    if (kind != StepKind::kTip && kind != StepKind::kApproach) continue;
     ++tip_waypoints;
     for (int f = 0; f < 2; ++f) {
-      const std::string name = f == 0 ? "finger1" : "finger2";
+      const Body name = FingerBody(f);
       if (Lists(w, name)) continue;
       // Off the object (measured here by the polygon's own distance) by one to two
       // clearances whenever the object has turned since the last waypoint (less only
@@ -167,12 +167,12 @@ TEST_CASE("while tipping, the finger the object does not need stands off its fac
       CHECK(gap <= 2 * options.tip_clearance * (1 + 1e-9));
       const bool turned = k > 0 && std::abs(w.object_pose.z() - plan.waypoints[k - 1].object_pose.z()) > 1e-12;
       if (turned) CHECK(gap >= options.tip_clearance * (1 - 1e-9));
-      CHECK(Lists(w, f == 0 ? "finger2" : "finger1"));
+      CHECK(Lists(w, FingerBody(1 - f)));
     }
     // The object never turns while both fingers touch it.
-    if (k > 0 && Lists(w, "finger1") && Lists(w, "finger2")) {
+    if (k > 0 && Lists(w, Body::kFinger1) && Lists(w, Body::kFinger2)) {
       const Waypoint& before = plan.waypoints[k - 1];
-      if (Lists(before, "finger1") && Lists(before, "finger2")) {
+      if (Lists(before, Body::kFinger1) && Lists(before, Body::kFinger2)) {
         CHECK(std::abs(w.object_pose.z() - before.object_pose.z()) < 1e-12);
       }
     }
@@ -182,10 +182,10 @@ TEST_CASE("while tipping, the finger the object does not need stands off its fac
   // With no clearance both fingers stay on the object while it tips, as in the paper.
   options.tip_clearance = 0.0;
   const Plan touching = PlanAnalytic(MakeProblem(carton, 0.0705), options);
-  REQUIRE(touching.status == "solved");
+  REQUIRE(touching.status == PlanStatus::kSolved);
   for (const Waypoint& w : touching.waypoints) {
-    const std::string& kind = touching.steps[static_cast<std::size_t>(w.step)].kind;
-    if (kind == "tip" || kind == "approach") CHECK((Lists(w, "finger1") && Lists(w, "finger2")));
+    const StepKind kind = touching.steps[static_cast<std::size_t>(w.step)].kind;
+    if (kind == StepKind::kTip || kind == StepKind::kApproach) CHECK((Lists(w, Body::kFinger1) && Lists(w, Body::kFinger2)));
   }
 }
 
@@ -201,10 +201,10 @@ TEST_CASE("where no squeeze-free plan stands the idle finger off, one with both 
   touching_options.tip_clearance = 0.0;
   AnalyticPlanInfo touching_info, info;
   Plan touching = PlanAnalytic(problem, touching_options, &touching_info);
-  REQUIRE(touching.status == "solved");
+  REQUIRE(touching.status == PlanStatus::kSolved);
   REQUIRE(touching_info.squeeze_free);
   Plan plan = PlanAnalytic(problem, {}, &info);  // the default standoff, 0.2 mm
-  REQUIRE(plan.status == "solved");
+  REQUIRE(plan.status == PlanStatus::kSolved);
   CHECK(info.squeeze_free);
   CHECK(VerifyRoundTrip(plan).valid);
   touching.planning_time_s = plan.planning_time_s = 0.0;
@@ -220,12 +220,12 @@ TEST_CASE("same problem, same plan file byte for byte (timing aside)", "[planner
 
 TEST_CASE("placing is the pick reversed and verifies as a place", "[planner]") {
   PlanningProblem problem = MakeProblem(Container(), 0.06);
-  problem.task = "place";
+  problem.task = Task::kPlace;
   const Plan plan = PlanAnalytic(problem);
-  REQUIRE(plan.status == "solved");
-  CHECK(plan.steps.front().kind == "touchdown");
-  CHECK(plan.steps.back().kind == "release");
-  for (const PlanContact& c : plan.waypoints.back().contacts) CHECK(c.with == "ground");
+  REQUIRE(plan.status == PlanStatus::kSolved);
+  CHECK(plan.steps.front().kind == StepKind::kTouchdown);
+  CHECK(plan.steps.back().kind == StepKind::kRelease);
+  for (const PlanContact& c : plan.waypoints.back().contacts) CHECK(c.with == Body::kGround);
   const VerifyReport report = VerifyRoundTrip(plan);
   INFO(report.violation);
   CHECK(report.valid);
@@ -234,7 +234,7 @@ TEST_CASE("placing is the pick reversed and verifies as a place", "[planner]") {
 TEST_CASE("no antipodal pair at this delta: infeasible, with the reason", "[planner]") {
   // 70 mm wide and 125 mm tall: 0.2 m is longer than the diagonal (0.143 m).
   const Plan plan = PlanAnalytic(MakeProblem(Container(), 0.2));
-  CHECK(plan.status == "infeasible");
+  CHECK(plan.status == PlanStatus::kInfeasible);
   CHECK(plan.waypoints.empty());
   CHECK_THAT(plan.reason, Catch::Matchers::Contains("no antipodal contact pair"));
 }
@@ -246,13 +246,13 @@ TEST_CASE("a square block tips in either direction and picks", "[planner]") {
   // modelled on the side away from the CoM at each waypoint, swaps sides and hits the
   // ground; clockwise alone then plans only in the paper's model. docs/planner.md.)
   const Plan plan = PlanAnalytic(MakeProblem(square, 0.051));
-  REQUIRE(plan.status == "solved");
+  REQUIRE(plan.status == PlanStatus::kSolved);
   CHECK(VerifyRoundTrip(plan).valid);
   AnalyticPlannerOptions cw_only;
   cw_only.try_ccw = false;
   const Plan cw = PlanAnalytic(MakeProblem(square, 0.051), cw_only);
-  REQUIRE(cw.status == "solved");
-  CHECK(cw.steps[1].direction == "cw");
+  REQUIRE(cw.status == PlanStatus::kSolved);
+  CHECK(cw.steps[1].direction == TurnDirection::kCw);
   CHECK(VerifyRoundTrip(cw).valid);
   // A square is its own mirror image: the CW plan tips the other way by the same angle.
   CHECK(cw.waypoints.back().object_pose.z() < 0.0);
@@ -262,7 +262,7 @@ TEST_CASE("a thin tall object (a DVD case on its edge) picks with fingers 15 mm 
           "[planner]") {
   const ObjectModel dvd = MakeObject("dvd", {{0, 0}, {0.014, 0}, {0.014, 0.135}, {0, 0.135}}, 0.075);
   const Plan plan = PlanAnalytic(MakeProblem(dvd, 0.015));
-  REQUIRE(plan.status == "solved");
+  REQUIRE(plan.status == PlanStatus::kSolved);
   CHECK(VerifyRoundTrip(plan).valid);
 }
 
@@ -273,7 +273,7 @@ TEST_CASE("concave object (an I-shaped spool) plans and verifies", "[planner]") 
       0.074);
   const Plan plan = PlanAnalytic(MakeProblem(spool, 0.06));
   INFO(plan.reason);
-  REQUIRE(plan.status == "solved");
+  REQUIRE(plan.status == PlanStatus::kSolved);
   CHECK(VerifyRoundTrip(plan).valid);
 }
 
@@ -282,7 +282,7 @@ TEST_CASE("a CoM override changes the plan and is respected", "[planner]") {
   const ObjectModel heavy_base =
       MakeObject("weighted", {{-0.035, 0}, {0.035, 0}, {0.029, 0.125}, {-0.029, 0.125}}, 0.24, &low_com);
   const Plan plan = PlanAnalytic(MakeProblem(heavy_base, 0.06));
-  REQUIRE(plan.status == "solved");
+  REQUIRE(plan.status == PlanStatus::kSolved);
   CHECK(plan.com == low_com);
   CHECK(VerifyRoundTrip(plan).valid);
   // The CoM crosses above the pivot later for a lower CoM: at atan(0.035 / 0.03) = 49.4 deg
@@ -290,7 +290,7 @@ TEST_CASE("a CoM override changes the plan and is respected", "[planner]") {
   double crossing = NAN;
   for (const Waypoint& w : plan.waypoints) {
     const PlanStep& step = plan.steps[static_cast<std::size_t>(w.step)];
-    if (step.kind == "tip" && ToWorld(w.object_pose, plan.com).x() < step.pole.x()) {
+    if (step.kind == StepKind::kTip && ToWorld(w.object_pose, plan.com).x() < step.pole.x()) {
       crossing = w.object_pose.z();
       break;
     }
@@ -310,7 +310,7 @@ TEST_CASE("CoM right above a vertex of the resting edge: that edge is not a star
 TEST_CASE("a grip force bound keeps lifts that need more force between the fingers out", "[planner][grip]") {
   const PlanningProblem free_problem = MakeProblem(Container(), 0.06);
   Plan free = PlanAnalytic(free_problem);
-  REQUIRE(free.status == "solved");
+  REQUIRE(free.status == PlanStatus::kSolved);
   free.planning_time_s = 0.0;
   const double needed = LiftGripForce(free);
   REQUIRE(needed > 0);
@@ -328,11 +328,11 @@ TEST_CASE("a grip force bound keeps lifts that need more force between the finge
     tight.gripper.max_grip_force = needed * fraction;
     const Plan bounded = PlanAnalytic(tight);
     INFO("bound " << tight.gripper.max_grip_force << " N");
-    if (bounded.status == "solved") {
+    if (bounded.status == PlanStatus::kSolved) {
       CHECK(LiftGripForce(bounded) <= tight.gripper.max_grip_force * (1 + 1e-9));
       CHECK(VerifyRoundTrip(bounded).valid);
     } else {
-      CHECK(bounded.status == "infeasible");
+      CHECK(bounded.status == PlanStatus::kInfeasible);
       CHECK_FALSE(bounded.reason.empty());
     }
   }
@@ -347,13 +347,13 @@ TEST_CASE("a grip force bound keeps lifts that need more force between the finge
 double LiftForceFinger2Frictionless(const Plan& plan) {
   double worst = 0;
   for (const Waypoint& w : plan.waypoints) {
-    if (plan.steps[static_cast<std::size_t>(w.step)].kind != "lift") continue;
+    if (plan.steps[static_cast<std::size_t>(w.step)].kind != StepKind::kLift) continue;
     std::vector<Contact> fingers;
     for (const PlanContact& c : w.contacts) {
-      if (c.with == "finger1") fingers.push_back(Contact{c.point, c.normal, plan.mu_finger});
+      if (c.with == Body::kFinger1) fingers.push_back(Contact{c.point, c.normal, plan.mu_finger});
     }
     for (const PlanContact& c : w.contacts) {
-      if (c.with == "finger2") fingers.push_back(Contact{c.point, c.normal, 0.0});
+      if (c.with == Body::kFinger2) fingers.push_back(Contact{c.point, c.normal, 0.0});
     }
     REQUIRE(fingers.size() == 2);
     worst = std::max(worst, MinimumNormalForceLP(fingers, {true, true}, plan.mass, ToWorld(w.object_pose, plan.com),
@@ -373,20 +373,20 @@ TEST_CASE("fingers straight across parallel faces give the push no lever: not a 
                                         0.19);
   // Squeeze-free plans only, by default: none at the cap's width.
   const Plan refused = PlanAnalytic(MakeProblem(bottle, 0.04, 0.6));
-  CHECK(refused.status == "infeasible");
+  CHECK(refused.status == PlanStatus::kInfeasible);
   CHECK_FALSE(refused.reason.empty());
   AnalyticPlannerOptions paper;
   paper.allow_squeeze = true;
   AnalyticPlanInfo across_info;
   const Plan across = PlanAnalytic(MakeProblem(bottle, 0.04, 0.6), paper, &across_info);
-  REQUIRE(across.status == "solved");
+  REQUIRE(across.status == PlanStatus::kSolved);
   CHECK_FALSE(across_info.squeeze_free);  // the paper's model, and `tippick plan` says so
   CHECK(VerifyRoundTrip(across).valid);
   // Half a millimetre wider, the fingers sit on a chord 9 degrees off the faces'
   // normal: a lever of 6 mm, and the exact LP finds finite forces.
   AnalyticPlanInfo chord_info;
   const Plan chord = PlanAnalytic(MakeProblem(bottle, 0.0405, 0.6), {}, &chord_info);
-  REQUIRE(chord.status == "solved");
+  REQUIRE(chord.status == PlanStatus::kSolved);
   CHECK(chord_info.squeeze_free);
   CHECK(VerifyRoundTrip(chord).valid);
   const double weight = chord.mass * chord.gravity;
@@ -398,7 +398,7 @@ TEST_CASE("fingers straight across parallel faces give the push no lever: not a 
 TEST_CASE("friction too low for the grasp: infeasible, never a wrong plan", "[planner]") {
   // With frictionless fingers parallel faces admit antipodal pairs only straight across.
   const Plan plan = PlanAnalytic(MakeProblem(Container(), 0.06, 0.9, 0.0));
-  CHECK(plan.status == "infeasible");
+  CHECK(plan.status == PlanStatus::kInfeasible);
   CHECK_FALSE(plan.reason.empty());
 }
 
@@ -426,11 +426,11 @@ TEST_CASE("every bundled object but the ABS cone picks and places squeeze-free a
       ++tried;
       PlanningProblem problem = MakeProblem(object, delta, object.mu_ground.value_or(0.6), 0.5);
       const Plan pick = PlanAnalytic(problem);
-      if (pick.status != "solved") continue;
-      problem.task = "place";
+      if (pick.status != PlanStatus::kSolved) continue;
+      problem.task = Task::kPlace;
       const Plan place = PlanAnalytic(problem);
       INFO(name << " delta " << delta);
-      REQUIRE(place.status == "solved");
+      REQUIRE(place.status == PlanStatus::kSolved);
       CHECK(VerifyRoundTrip(pick).valid);
       CHECK(VerifyRoundTrip(place).valid);
       ++solved;
@@ -449,13 +449,13 @@ TEST_CASE("the ABS cone plans only in the paper's model, and only when that is a
       ReadObjectFile(std::string(TIPPICK_SOURCE_DATA_DIR) + "/objects/abs_cone.yaml", surfaces);
   PlanningProblem problem = MakeProblem(cone, 0.0345, surfaces.at("carpet"), cone.mu_finger.value_or(0.5));
   const Plan refused = PlanAnalytic(problem);
-  CHECK(refused.status == "infeasible");
+  CHECK(refused.status == PlanStatus::kInfeasible);
   CHECK(refused.waypoints.empty());
   AnalyticPlannerOptions paper;
   paper.allow_squeeze = true;
   AnalyticPlanInfo info;
   const Plan squeezing = PlanAnalytic(problem, paper, &info);
-  REQUIRE(squeezing.status == "solved");
+  REQUIRE(squeezing.status == PlanStatus::kSolved);
   CHECK_FALSE(info.squeeze_free);
   CHECK(VerifyRoundTrip(squeezing).valid);  // the plan format's rules cannot tell
 }
@@ -474,17 +474,17 @@ TEST_CASE("a wall on one side: the planner tips the other way, clear of it", "[p
   PlanningProblem problem = test::MakeProblem(Container(), 0.06);
   problem.scene = WallAt(-0.08, -0.07);  // 35 mm left of the container's base
   const Plan left = PlanAnalytic(problem);
-  REQUIRE(left.status == "solved");
+  REQUIRE(left.status == PlanStatus::kSolved);
   for (const PlanStep& s : left.steps) {
-    if (s.kind == "tip") CHECK(s.direction == "cw");
+    if (s.kind == StepKind::kTip) CHECK(s.direction == TurnDirection::kCw);
   }
   const CollisionWorld world(problem.scene);
   for (const Waypoint& w : left.waypoints) CHECK_FALSE(world.WaypointCollides(left, w, GripperGeometry{}));
   problem.scene = WallAt(0.07, 0.08);
   const Plan right = PlanAnalytic(problem);
-  REQUIRE(right.status == "solved");
+  REQUIRE(right.status == PlanStatus::kSolved);
   for (const PlanStep& s : right.steps) {
-    if (s.kind == "tip") CHECK(s.direction == "ccw");
+    if (s.kind == StepKind::kTip) CHECK(s.direction == TurnDirection::kCcw);
   }
 }
 
@@ -494,7 +494,7 @@ TEST_CASE("walls close on both sides: infeasible, naming the obstacle", "[planne
   problem.scene.obstacles.push_back(
       Obstacle{"right", Polygon({{0.07, 0}, {0.08, 0}, {0.08, 0.3}, {0.07, 0.3}})});
   const Plan plan = PlanAnalytic(problem);
-  CHECK(plan.status == "infeasible");
+  CHECK(plan.status == PlanStatus::kInfeasible);
   CHECK_THAT(plan.reason, Catch::Matchers::Contains("hits obstacle"));
 }
 

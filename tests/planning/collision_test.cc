@@ -298,8 +298,8 @@ TEST_CASE("the bundled walls block one tipping direction of the beverage contain
   cw.try_ccw = false;
   const Plan ccw_plan = PlanAnalytic(problem, ccw);
   const Plan cw_plan = PlanAnalytic(problem, cw);
-  REQUIRE(ccw_plan.status == "solved");
-  REQUIRE(cw_plan.status == "solved");
+  REQUIRE(ccw_plan.status == PlanStatus::kSolved);
+  REQUIRE(cw_plan.status == PlanStatus::kSolved);
 
   const CollisionWorld left(ReadSceneFile(data + "/scenes/wall_left.yaml"));
   const CollisionWorld right(ReadSceneFile(data + "/scenes/wall_right.yaml"));

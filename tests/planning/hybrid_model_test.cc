@@ -383,8 +383,6 @@ TEST_CASE("invalid problems are rejected by the model's constructor", "[hybrid]"
   CHECK_THROWS_AS(Model(MakeProblem(Box(), 0.05, -0.1)), InputError);
   CHECK_THROWS_AS(Model(MakeProblem(Box(), 0.05, 0.9, -0.5)), InputError);
   PlanningProblem p = MakeProblem(Box(), 0.05);
-  p.task = "throw";
-  CHECK_THROWS_AS(Model(p), InputError);
   p = MakeProblem(Box(), 0.05);
   p.scene.start_x = INFINITY;
   CHECK_THROWS_AS(Model(p), InputError);
@@ -492,7 +490,7 @@ TEST_CASE("approach: finger 1 at arc length (a + 1) / 2 * perimeter, finger 2 de
     CHECK(s.x == start.x);
     CHECK(model.IsValid(s));
     REQUIRE(trace.steps.size() == 1);
-    CHECK(trace.steps[0].kind == "approach");
+    CHECK(trace.steps[0].kind == StepKind::kApproach);
     REQUIRE(trace.waypoints.size() == 1);
     const Waypoint& w = trace.waypoints[0];
     CHECK(w.step == 0);
@@ -509,8 +507,8 @@ TEST_CASE("approach: finger 1 at arc length (a + 1) / 2 * perimeter, finger 2 de
     // The first waypoint lists both ground vertices and both fingers.
     int ground = 0, fingers = 0;
     for (const PlanContact& c : w.contacts) {
-      ground += c.with == "ground";
-      fingers += c.with == "finger1" || c.with == "finger2";
+      ground += c.with == Body::kGround;
+      fingers += c.with == Body::kFinger1 || c.with == Body::kFinger2;
     }
     CHECK(ground == 2);
     CHECK(fingers == 2);
@@ -655,7 +653,7 @@ TEST_CASE("grasped start states: the antipodal grasps on the resting starts, rec
       Trace t;
       REQUIRE(model.RecordApproach(g, &t));
       REQUIRE(t.steps.size() == 1);
-      CHECK(t.steps[0].kind == "approach");
+      CHECK(t.steps[0].kind == StepKind::kApproach);
       REQUIRE(t.waypoints.size() == 1);
       CHECK(t.waypoints[0].object_pose == model.Pose(g));
       fingers.push_back(t.waypoints[0].fingers);
@@ -784,11 +782,11 @@ TEST_CASE("tip: rotation about the left corner (ccw) or the right corner (cw), i
     // corner (type I, a CCW couple), left of the right corner (type II).
     REQUIRE(trace.steps.size() == 1);
     const PlanStep& step = trace.steps[0];
-    CHECK(step.kind == "tip");
-    CHECK(step.direction == (phi > 0 ? "ccw" : "cw"));
+    CHECK(step.kind == StepKind::kTip);
+    CHECK(step.direction == (phi > 0 ? TurnDirection::kCcw : TurnDirection::kCw));
     CHECK(step.pivot == (phi > 0 ? 0 : 1));
     CHECK((step.pole - pivot).norm() < 1e-12);
-    CHECK(step.type == (phi > 0 ? "I" : "II"));
+    CHECK(step.type == (phi > 0 ? TipType::kI : TipType::kII));
     // Enough waypoints for 1 degree each.
     CHECK(trace.waypoints.size() >= static_cast<std::size_t>(std::ceil(std::abs(phi) / options.max_rotation)));
     CheckTraceDensity(trace, options, g.delta);
@@ -840,8 +838,8 @@ TEST_CASE("tip: the finger the box does not need stands off, the gripper turned 
     CHECK((w.fingers[0] - RotAbout(fingers0[0], pivot, w.object_pose.z())).norm() < 1e-12);
     bool on1 = false, on2 = false;
     for (const PlanContact& c : w.contacts) {
-      on1 = on1 || c.with == "finger1";
-      on2 = on2 || c.with == "finger2";
+      on1 = on1 || c.with == Body::kFinger1;
+      on2 = on2 || c.with == Body::kFinger2;
     }
     CHECK(on1);
     const std::vector<Vec2> poly = WorldPolygon(body, w.object_pose);
@@ -876,7 +874,7 @@ TEST_CASE("tip: the finger the box does not need stands off, the gripper turned 
     CHECK(r.theta == s.theta);
     for (const Waypoint& w : t.waypoints) {
       int fingers = 0;
-      for (const PlanContact& c : w.contacts) fingers += c.with != "ground";
+      for (const PlanContact& c : w.contacts) fingers += c.with != Body::kGround;
       CHECK(fingers == 2);
     }
   }
@@ -893,9 +891,9 @@ TEST_CASE("tip: the finger the box does not need stands off, the gripper turned 
       const Waypoint& w = t.waypoints[k];
       int fingers = 0;
       for (const PlanContact& c : w.contacts) {
-        fingers += c.with != "ground";
-        if (c.with == "finger1") f1_held = f1_held || w.object_pose.z() < std::atan2(kW, kH);
-        if (c.with == "finger2") f2_held = f2_held || w.object_pose.z() > std::atan2(kW, kH);
+        fingers += c.with != Body::kGround;
+        if (c.with == Body::kFinger1) f1_held = f1_held || w.object_pose.z() < std::atan2(kW, kH);
+        if (c.with == Body::kFinger2) f2_held = f2_held || w.object_pose.z() > std::atan2(kW, kH);
       }
       if (fingers == 2) CHECK(std::abs(w.object_pose.z() - t.waypoints[k - 1].object_pose.z()) <= 1e-6);
     }
@@ -928,7 +926,7 @@ TEST_CASE("tip: the finger the box does not need stands off, the gripper turned 
       }
       REQUIRE(r.grasp != kBroken);
       const PlanStep& step = t.steps.back();
-      REQUIRE(step.kind == "regrasp");
+      REQUIRE(step.kind == StepKind::kRegrasp);
       // No waypoint turns finger 2 back: the first of the swing is at most one swing
       // increment beyond the standoff, further the same way.
       const Waypoint& w = t.waypoints[t0.waypoints.size()];
@@ -1005,7 +1003,7 @@ TEST_CASE("tip: an idle finger whose standoff would slide it off its face stays 
     for (std::size_t k = first; k < trace.waypoints.size(); ++k) {
       const Waypoint& w = trace.waypoints[k];
       bool on2 = false;
-      for (const PlanContact& c : w.contacts) on2 = on2 || c.with == "finger2";
+      for (const PlanContact& c : w.contacts) on2 = on2 || c.with == Body::kFinger2;
       if (on2) continue;
       ++off;
       // Standing off as the box turns (not while the gripper turns, the box still).
@@ -1064,11 +1062,11 @@ TEST_CASE("tip: the operation ends where another vertex lands, and the pivot swi
     CHECK((World(pose, poly[3]) - landed).norm() < 1e-12);
     // Type I until the CoM crosses over the pivot, type II after: two tip steps.
     REQUIRE(trace.steps.size() == 2);
-    CHECK(trace.steps[0].type == "I");
-    CHECK(trace.steps[1].type == "II");
+    CHECK(trace.steps[0].type == TipType::kI);
+    CHECK(trace.steps[1].type == TipType::kII);
     for (const PlanStep& step : trace.steps) {
-      CHECK(step.kind == "tip");
-      CHECK(step.direction == "ccw");
+      CHECK(step.kind == StepKind::kTip);
+      CHECK(step.direction == TurnDirection::kCcw);
       CHECK(step.pivot == 0);
       CHECK((step.pole - pivot0).norm() < 1e-12);
     }
@@ -1264,8 +1262,8 @@ TEST_CASE("regrasp about finger 1: finger 2 swings outside the object to the nex
   CHECK(BoundaryDistance(box_W, after[1]) < 1e-9);
   REQUIRE(trace.steps.size() == 2);
   const PlanStep& step = trace.steps.back();
-  CHECK(step.kind == "regrasp");
-  CHECK(step.about == "finger1");
+  CHECK(step.kind == StepKind::kRegrasp);
+  CHECK(step.about == Body::kFinger1);
   CHECK(step.from_edge == 3);
   CHECK(step.to_edge == 3);
   CHECK(trace.regrasps == 1);
@@ -1281,7 +1279,7 @@ TEST_CASE("regrasp about finger 1: finger 2 swings outside the object to the nex
     CHECK((w.fingers[1] - w.fingers[0]).norm() == Approx(delta).margin(1e-9));
     CHECK_FALSE(StrictlyInside(box_W, w.fingers[1]));
     CHECK(Body(kBoxStartPose, w.fingers[1]).x() <= 1e-12);
-    for (const PlanContact& c : w.contacts) CHECK(c.with != "finger2");  // finger 2 is off
+    for (const PlanContact& c : w.contacts) CHECK(c.with != Body::kFinger2);  // finger 2 is off
   }
   CheckTraceDensity(trace, options, delta);
 
@@ -1338,8 +1336,8 @@ TEST_CASE("regrasp about finger 2: finger 1 swings, finger 2 and the object stay
   CHECK((after[1] - after[0]).norm() == Approx(delta).margin(1e-9));
   CHECK(BoundaryDistance(box_W, after[0]) < 1e-9);
   const PlanStep& step = trace.steps.back();
-  CHECK(step.kind == "regrasp");
-  CHECK(step.about == "finger2");
+  CHECK(step.kind == StepKind::kRegrasp);
+  CHECK(step.about == Body::kFinger2);
   CHECK(step.from_edge == 1);
   CHECK(step.to_edge == 1);
   CHECK(trace.regrasps == 1);
@@ -1351,7 +1349,7 @@ TEST_CASE("regrasp about finger 2: finger 1 swings, finger 2 and the object stay
     CHECK((w.fingers[1] - w.fingers[0]).norm() == Approx(delta).margin(1e-9));
     CHECK_FALSE(StrictlyInside(box_W, w.fingers[0]));
     CHECK(Body(kBoxStartPose, w.fingers[0]).x() >= kW - 1e-12);
-    for (const PlanContact& c : w.contacts) CHECK(c.with != "finger1");
+    for (const PlanContact& c : w.contacts) CHECK(c.with != Body::kFinger1);
   }
   CheckTraceDensity(trace, options, delta);
 
@@ -1496,7 +1494,7 @@ TEST_CASE("lift: refused with the fingers on the sides, done with a finger under
   }
   if (first_lift > before_lift) {  // the last of them has both fingers on the box
     int fingers = 0;
-    for (const PlanContact& c : trace.waypoints[first_lift - 1].contacts) fingers += c.with != "ground";
+    for (const PlanContact& c : trace.waypoints[first_lift - 1].contacts) fingers += c.with != Body::kGround;
     CHECK(fingers == 2);
   }
   CHECK(model.IsLifted(lifted));
@@ -1520,13 +1518,13 @@ TEST_CASE("lift: refused with the fingers on the sides, done with a finger under
   CHECK(lowest.turned < lowest.held);
   // The lift's waypoints: straight up, no ground contact, at most max_travel apart.
   REQUIRE(trace.waypoints.size() > first_lift);
-  CHECK(trace.steps.back().kind == "lift");
+  CHECK(trace.steps.back().kind == StepKind::kLift);
   CHECK(trace.waypoints.size() - first_lift >= static_cast<std::size_t>(std::ceil(up.y() / options.max_travel)));
   for (std::size_t k = first_lift; k < trace.waypoints.size(); ++k) {
     const Waypoint& w = trace.waypoints[k];
     CHECK(w.object_pose.x() == Approx(model.Pose(s).x()).margin(1e-15));
     CHECK(w.object_pose.z() == s.theta);
-    for (const PlanContact& c : w.contacts) CHECK(c.with != "ground");
+    for (const PlanContact& c : w.contacts) CHECK(c.with != Body::kGround);
   }
   CHECK((trace.waypoints.back().object_pose - model.Pose(lifted)).norm() < 1e-15);
   CheckTraceDensity(trace, options, delta);
@@ -1672,12 +1670,13 @@ TEST_CASE("a sequence of operations ending lifted is a plan the verifier accepts
   CHECK(trace.regrasps == 4);
   CHECK(trace.min_margin >= -1e-9);
   CHECK(std::isfinite(trace.min_margin));
-  std::vector<std::string> kinds;
+  std::vector<StepKind> kinds;
   for (const PlanStep& p : trace.steps) {
     if (kinds.empty() || kinds.back() != p.kind) kinds.push_back(p.kind);
   }
-  const std::vector<std::string> expected{"approach", "tip", "regrasp", "tip",     "regrasp", "tip",
-                                          "regrasp",  "tip", "regrasp", "tip",     "lift"};
+  using K = StepKind;
+  const std::vector<StepKind> expected{K::kApproach, K::kTip, K::kRegrasp, K::kTip,     K::kRegrasp, K::kTip,
+                                       K::kRegrasp,  K::kTip, K::kRegrasp, K::kTip,     K::kLift};
   CHECK(kinds == expected);
   CheckTraceDensity(trace, options, delta);
   // Every waypoint: fingers on the boundary, vertices and fingers above the ground.
@@ -1691,8 +1690,8 @@ TEST_CASE("a sequence of operations ending lifted is a plan the verifier accepts
       CHECK_FALSE(StrictlyInside(poly_W, f));
     }
     for (const PlanContact& c : w.contacts) {
-      if (c.with == "finger1") CHECK(BoundaryDistance(poly_W, w.fingers[0]) < 1e-9);
-      if (c.with == "finger2") CHECK(BoundaryDistance(poly_W, w.fingers[1]) < 1e-9);
+      if (c.with == Body::kFinger1) CHECK(BoundaryDistance(poly_W, w.fingers[0]) < 1e-9);
+      if (c.with == Body::kFinger2) CHECK(BoundaryDistance(poly_W, w.fingers[1]) < 1e-9);
     }
   }
   const VerifyReport report = VerifyPlan(PlanOf(problem, trace));

@@ -42,13 +42,13 @@ OmplPlannerOptions Options(const std::string& planner, std::uint64_t seed) {
 // A plan as another tool would see it: written, read back, verified from the file.
 void CheckSolvedPlan(const Plan& plan, const PlanningProblem& problem) {
   INFO(plan.planner << ": " << plan.status << " " << plan.reason);
-  REQUIRE(plan.status == "solved");
+  REQUIRE(plan.status == PlanStatus::kSolved);
   const VerifyReport report = VerifyPlan(ParsePlanJson(PlanToJson(plan), "plan.json"));
   INFO(report.violation);
   CHECK(report.valid);
-  const bool pick = problem.task == "pick";
-  CHECK(plan.steps.front().kind == (pick ? "approach" : "touchdown"));
-  CHECK(plan.steps.back().kind == (pick ? "lift" : "release"));
+  const bool pick = problem.task == Task::kPick;
+  CHECK(plan.steps.front().kind == (pick ? StepKind::kApproach : StepKind::kTouchdown));
+  CHECK(plan.steps.back().kind == (pick ? StepKind::kLift : StepKind::kRelease));
   // Dense: the model's bounds, 1 degree and 2 mm.
   for (std::size_t k = 1; k < plan.waypoints.size(); ++k) {
     const Waypoint& a = plan.waypoints[k - 1];
@@ -90,8 +90,8 @@ TEST_CASE("OMPL: an idle finger standing off moves at most 2 mm between waypoint
   int standing_off = 0;  // tip waypoints listing one finger
   for (const Waypoint& w : plan.waypoints) {
     const int fingers = static_cast<int>(std::count_if(w.contacts.begin(), w.contacts.end(),
-                                                       [](const PlanContact& c) { return c.with != "ground"; }));
-    standing_off += plan.steps[static_cast<std::size_t>(w.step)].kind == "tip" && fingers == 1;
+                                                       [](const PlanContact& c) { return c.with != Body::kGround; }));
+    standing_off += plan.steps[static_cast<std::size_t>(w.step)].kind == StepKind::kTip && fingers == 1;
   }
   CHECK(standing_off > 10);
 }
@@ -101,7 +101,7 @@ TEST_CASE("OMPL: an idle finger standing off moves at most 2 mm between waypoint
 double LiftTilt(const Plan& plan) {
   double best = INFINITY;
   for (const PlanContact& c : plan.waypoints.back().contacts) {
-    if (c.with != "ground") best = std::min(best, std::acos(std::clamp(c.normal.y(), -1.0, 1.0)));
+    if (c.with != Body::kGround) best = std::min(best, std::acos(std::clamp(c.normal.y(), -1.0, 1.0)));
   }
   return best;
 }
@@ -130,11 +130,11 @@ TEST_CASE("OMPL: while the box tips, the finger it does not need stands off its 
     CheckSolvedPlan(plan, problem);
     int off = 0;
     for (const Waypoint& w : plan.waypoints) {
-      if (plan.steps[static_cast<std::size_t>(w.step)].kind != "tip") continue;
+      if (plan.steps[static_cast<std::size_t>(w.step)].kind != StepKind::kTip) continue;
       bool on[2] = {false, false};
       for (const PlanContact& c : w.contacts) {
-        if (c.with == "finger1") on[0] = true;
-        if (c.with == "finger2") on[1] = true;
+        if (c.with == Body::kFinger1) on[0] = true;
+        if (c.with == Body::kFinger2) on[1] = true;
       }
       REQUIRE((on[0] || on[1]));
       for (int f = 0; f < 2; ++f) {
@@ -199,10 +199,10 @@ TEST_CASE("OMPL: a wall on one side; the plans keep clear of it", "[ompl]") {
 
 TEST_CASE("OMPL: a place is the pick reversed and lets go at the end", "[ompl]") {
   PlanningProblem problem = MakeProblem(Container(), 0.06);
-  problem.task = "place";
+  problem.task = Task::kPlace;
   const Plan plan = PlanOmpl(problem, Options("PDST", 3));
   CheckSolvedPlan(plan, problem);
-  for (const PlanContact& c : plan.waypoints.back().contacts) CHECK(c.with == "ground");
+  for (const PlanContact& c : plan.waypoints.back().contacts) CHECK(c.with == Body::kGround);
 }
 
 TEST_CASE("OMPL: with a grip force bound the plan lifts where the fingers need less", "[ompl][grip]") {
@@ -229,7 +229,7 @@ TEST_CASE("OMPL: bad requests are errors, hopeless ones are answers", "[ompl]") 
   OmplPlannerOptions quick = Options("RRT", 1);
   quick.time_limit = 0.2;
   const Plan plan = PlanOmpl(MakeProblem(Container(), 0.5), quick);
-  CHECK(plan.status == "timeout");
+  CHECK(plan.status == PlanStatus::kTimeout);
   CHECK(plan.waypoints.empty());
 }
 
@@ -257,14 +257,14 @@ DdArm Arm(double theta1_min = 0.0, double theta1_max = M_PI) {
 // fit, not the planner's model, judge the plan: every waypoint within reach, the
 // joint path inside the limits, tips about the axis only, regrasps about finger 1.
 void CheckArmPlan(const Plan& plan, const DdArm& arm) {
-  REQUIRE(plan.status == "solved");
+  REQUIRE(plan.status == PlanStatus::kSolved);
   const PlanTrajectory timed = TimePlan(plan, EndEffectorLimits{}, arm);
   INFO(timed.reason);
   REQUIRE(timed.ok);
   const Vec2 base = timed.arm.p_WB;
   for (const PlanStep& step : plan.steps) {
-    if (step.kind == "tip") CHECK((step.pole - base).norm() < 1e-9);
-    if (step.kind == "regrasp") CHECK(step.about == "finger1");
+    if (step.kind == StepKind::kTip) CHECK((step.pole - base).norm() < 1e-9);
+    if (step.kind == StepKind::kRegrasp) CHECK(step.about == Body::kFinger1);
   }
   for (const EndEffectorPose& pose : EndEffectorPath(plan)) {
     const DdArmIkResult ik = DdArmInverse(timed.arm, pose, Vec2(1.5, 0.0));
@@ -285,7 +285,7 @@ TEST_CASE("OMPL with an arm: plans the arm can execute, the lift along finger 1'
     const PlanTrajectory timed = TimePlan(plan, EndEffectorLimits{}, problem.arm);
     const Waypoint& top = plan.waypoints.back();
     std::size_t k = plan.waypoints.size() - 1;
-    while (k > 0 && plan.steps[static_cast<std::size_t>(plan.waypoints[k - 1].step)].kind == "lift") --k;
+    while (k > 0 && plan.steps[static_cast<std::size_t>(plan.waypoints[k - 1].step)].kind == StepKind::kLift) --k;
     const Waypoint& bottom = plan.waypoints[k - 1];
     CHECK(top.object_pose.y() - bottom.object_pose.y() > 0.009);
     CHECK(std::abs(top.object_pose.x() - bottom.object_pose.x()) > 1e-4);
@@ -301,16 +301,16 @@ TEST_CASE("OMPL with an arm: joint limits choose the pole", "[ompl][arm]") {
   PlanningProblem problem = MakeProblem(Block(), 0.0505);
   struct Case {
     double lo, hi;
-    const char* direction;
+    TurnDirection direction;
     double pole_x;
   };
-  for (const Case& c : {Case{1.5, M_PI, "ccw", -0.025}, Case{0.0, 1.64, "cw", 0.025}}) {
+  for (const Case& c : {Case{1.5, M_PI, TurnDirection::kCcw, -0.025}, Case{0.0, 1.64, TurnDirection::kCw, 0.025}}) {
     problem.arm = Arm(c.lo, c.hi);
     const Plan plan = PlanOmpl(problem, Options("RRT", 1));
     INFO(c.direction << ": " << plan.reason);
     CheckArmPlan(plan, *problem.arm);
     for (const PlanStep& step : plan.steps) {
-      if (step.kind != "tip") continue;
+      if (step.kind != StepKind::kTip) continue;
       CHECK(step.direction == c.direction);
       CHECK(step.pole.x() == Approx(c.pole_x).margin(1e-9));
     }
@@ -318,7 +318,7 @@ TEST_CASE("OMPL with an arm: joint limits choose the pole", "[ompl][arm]") {
   // A range that holds neither start leaves no grasp at all: said at once.
   problem.arm = Arm(0.0, 1.4);
   const Plan none = PlanOmpl(problem, Options("RRT", 1));
-  CHECK(none.status == "infeasible");
+  CHECK(none.status == PlanStatus::kInfeasible);
   CHECK_THAT(none.reason, Catch::Contains("the arm can make no valid grasp"));
 }
 

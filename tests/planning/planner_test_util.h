@@ -39,10 +39,10 @@ inline PlanningProblem MakeProblem(const ObjectModel& object, double delta, doub
 inline double LiftGripForce(const Plan& plan) {
   double worst = 0;
   for (const Waypoint& w : plan.waypoints) {
-    if (plan.steps[static_cast<std::size_t>(w.step)].kind != "lift") continue;
+    if (plan.steps[static_cast<std::size_t>(w.step)].kind != StepKind::kLift) continue;
     std::vector<Contact> fingers;
     for (const PlanContact& c : w.contacts) {
-      if (c.with != "ground") fingers.push_back(Contact{c.point, c.normal, plan.mu_finger});
+      if (c.with != Body::kGround) fingers.push_back(Contact{c.point, c.normal, plan.mu_finger});
     }
     if (fingers.size() != 2) return -1;
     worst = std::max(worst, MinimumNormalForceLP(fingers, {true, true}, plan.mass,

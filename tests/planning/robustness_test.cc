@@ -26,9 +26,9 @@ Vec2 Rotated(double theta, const Vec2& p) {
 Waypoint TippedBox(double theta, double h, double mu_finger) {
   Waypoint w;
   w.object_pose = Vec3(0, 0, theta);
-  w.contacts.push_back(PlanContact{"ground", Vec2::Zero(), Vec2(0, 1), kMuGround});
+  w.contacts.push_back(PlanContact{Body::kGround, Vec2::Zero(), Vec2(0, 1), kMuGround});
   w.contacts.push_back(
-      PlanContact{"finger1", Rotated(theta, Vec2(kWidth, h)), Rotated(theta, Vec2(-1, 0)), mu_finger});
+      PlanContact{Body::kFinger1, Rotated(theta, Vec2(kWidth, h)), Rotated(theta, Vec2(-1, 0)), mu_finger});
   return w;
 }
 
@@ -80,7 +80,7 @@ TEST_CASE("the ground friction share of a tipped box matches its statics", "[rob
   }
   // The worst waypoint decides; waypoints without ground or finger contacts do not count.
   Waypoint lifted;
-  lifted.contacts.push_back(PlanContact{"finger1", Vec2(0, 0.05), Vec2(0, 1), 0.5});
+  lifted.contacts.push_back(PlanContact{Body::kFinger1, Vec2(0, 0.05), Vec2(0, 1), 0.5});
   const std::vector<Waypoint> plan{TippedBox(0.05, 0.09, 0.0), TippedBox(0.3, 0.03, 0.0), lifted};
   const double worst = std::max(GroundFrictionShare({plan[0]}, com_B, kMass, kG),
                                 GroundFrictionShare({plan[1]}, com_B, kMass, kG));
@@ -95,7 +95,7 @@ TEST_CASE("the analytic planner leaves the ground's friction a margin where a gr
   const SurfaceTable surfaces = BundledSurfaces();
   const ObjectModel dvd = ReadObjectFile(std::string(TIPPICK_SOURCE_DATA_DIR) + "/objects/dvd.yaml", surfaces);
   const Plan plan = PlanAnalytic(test::MakeProblem(dvd, 0.0145, surfaces.at("rubber"), dvd.mu_finger.value_or(0.5)));
-  REQUIRE(plan.status == "solved");
+  REQUIRE(plan.status == PlanStatus::kSolved);
   CHECK(GroundFrictionShare(plan) <= 0.5);
   // Of the grasps within the margin, the one that needs the least force to lift: 4.6 N
   // (the grasp higher up the faces needs 0.23 of the friction and 8.1 N).
@@ -105,7 +105,7 @@ TEST_CASE("the analytic planner leaves the ground's friction a margin where a gr
   // Every Table I-like plan that can keeps the margin: the container on rubber.
   const Plan container = PlanAnalytic(test::MakeProblem(
       test::MakeObject("container", {{-0.035, 0}, {0.035, 0}, {0.029, 0.125}, {-0.029, 0.125}}, 0.19), 0.06));
-  REQUIRE(container.status == "solved");
+  REQUIRE(container.status == PlanStatus::kSolved);
   CHECK(GroundFrictionShare(container) <= 0.5);
   CHECK(GripForceNeeded(container.waypoints, container.com, container.mass, container.gravity) ==
         Approx(test::LiftGripForce(container)).epsilon(1e-6));

@@ -31,7 +31,7 @@ Vec2 Rot(double a, const Vec2& v) {
 }
 
 // The contact of a finger at body point p_B pushing along the body's inward normal n_B.
-PlanContact Finger(const char* name, double theta, const Vec2& p_B, const Vec2& n_B) {
+PlanContact Finger(Body name, double theta, const Vec2& p_B, const Vec2& n_B) {
   return PlanContact{name, Rot(theta, p_B), Rot(theta, n_B), 0.5};
 }
 
@@ -44,9 +44,9 @@ Waypoint At(double theta, double t, int step, bool catcher) {
   w.step = step;
   w.object_pose = Vec3(0, 0, theta);
   w.fingers = {Rot(theta, Vec2(kW, 0.04)), Rot(theta, Vec2(0.01, kH))};
-  w.contacts.push_back(PlanContact{"ground", Vec2::Zero(), Vec2(0, 1), 0.9});
-  w.contacts.push_back(Finger("finger1", theta, Vec2(kW, 0.04), Vec2(-1, 0)));
-  if (catcher) w.contacts.push_back(Finger("finger2", theta, Vec2(0.01, kH), Vec2(0, -1)));
+  w.contacts.push_back(PlanContact{Body::kGround, Vec2::Zero(), Vec2(0, 1), 0.9});
+  w.contacts.push_back(Finger(Body::kFinger1, theta, Vec2(kW, 0.04), Vec2(-1, 0)));
+  if (catcher) w.contacts.push_back(Finger(Body::kFinger2, theta, Vec2(0.01, kH), Vec2(0, -1)));
   return w;
 }
 
@@ -62,9 +62,9 @@ Plan TipPlan(double stop, bool catcher_at_stop, const std::vector<Waypoint>& the
   plan.mass = kMass;
   plan.gravity = kG;
   PlanStep tip;
-  tip.kind = "tip";
+  tip.kind = StepKind::kTip;
   PlanStep regrasp;
-  regrasp.kind = "regrasp";
+  regrasp.kind = StepKind::kRegrasp;
   plan.steps = {tip, regrasp};
   const int n = 15;
   for (int k = 0; k <= n; ++k) {
@@ -159,7 +159,7 @@ double Nominal(const Waypoint& a, const Waypoint& b) {
   return std::max(std::abs(b.object_pose.z() - a.object_pose.z()) / 0.5, travel / 0.02);
 }
 
-bool Lists(const Waypoint& w, const std::string& name) {
+bool Lists(const Waypoint& w, Body name) {
   return std::any_of(w.contacts.begin(), w.contacts.end(), [&](const PlanContact& c) { return c.with == name; });
 }
 
@@ -171,7 +171,7 @@ int CheckContactChanges(const Plan& plan) {
   for (std::size_t k = 1; k < plan.waypoints.size(); ++k) {
     const Waypoint& a = plan.waypoints[k - 1];
     const Waypoint& b = plan.waypoints[k];
-    if (Lists(a, "finger1") == Lists(b, "finger1") && Lists(a, "finger2") == Lists(b, "finger2")) continue;
+    if (Lists(a, Body::kFinger1) == Lists(b, Body::kFinger1) && Lists(a, Body::kFinger2) == Lists(b, Body::kFinger2)) continue;
     const double dt = b.t - a.t, nominal = Nominal(a, b);
     INFO("interval " << k << ": " << dt << " s, nominal " << nominal << " s");
     CHECK(dt >= 0.05 - 1e-12);
@@ -190,7 +190,7 @@ TEST_CASE("a finger comes onto the object or leaves it over at least 0.05 s, in 
   // towards its balance, 0.45 deg away (docs/planner.md, "Contacts made and broken
   // slowly").
   int floored = 0;
-  for (const char* task : {"pick", "place"}) {
+  for (const Task task : {Task::kPick, Task::kPlace}) {
     floored += CheckContactChanges(test::BundledPlan("beverage_container", 0.059, "rubber", task));
     floored += CheckContactChanges(test::BundledPlan("milk_carton", 0.0705, "rubber", task));
     OmplPlannerOptions options;
@@ -198,7 +198,7 @@ TEST_CASE("a finger comes onto the object or leaves it over at least 0.05 s, in 
     options.seed = 1;
     options.time_limit = 20.0;  // generous: the search stops at its first plan
     const Plan plan = PlanOmpl(test::BundledProblem("beverage_container", 0.059, "rubber", task), options);
-    REQUIRE(plan.status == "solved");
+    REQUIRE(plan.status == PlanStatus::kSolved);
     floored += CheckContactChanges(plan);
   }
   CHECK(floored > 0);  // the rule decides some of these intervals

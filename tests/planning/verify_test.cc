@@ -20,7 +20,7 @@ const Plan& GoodPlan() {
 }
 
 // Index of the first waypoint of the first step of this kind.
-std::size_t FirstOf(const Plan& plan, const std::string& kind) {
+std::size_t FirstOf(const Plan& plan, StepKind kind) {
   for (std::size_t k = 0; k < plan.waypoints.size(); ++k) {
     if (plan.steps[static_cast<std::size_t>(plan.waypoints[k].step)].kind == kind) return k;
   }
@@ -29,7 +29,7 @@ std::size_t FirstOf(const Plan& plan, const std::string& kind) {
 }
 
 TEST_CASE("the planner's plan verifies", "[verify]") {
-  REQUIRE(GoodPlan().status == "solved");
+  REQUIRE(GoodPlan().status == PlanStatus::kSolved);
   const VerifyReport report = VerifyPlan(GoodPlan());
   INFO(report.violation);
   CHECK(report.valid);
@@ -38,7 +38,7 @@ TEST_CASE("the planner's plan verifies", "[verify]") {
 
 TEST_CASE("fingers not delta apart: rule 1", "[verify]") {
   Plan plan = GoodPlan();
-  const std::size_t k = FirstOf(plan, "tip") + 5;
+  const std::size_t k = FirstOf(plan, StepKind::kTip) + 5;
   plan.waypoints[k].fingers[1] += Vec2(0.001, 0);
   const VerifyReport report = VerifyPlan(plan);
   CHECK_FALSE(report.valid);
@@ -51,7 +51,7 @@ TEST_CASE("the object pushed into the ground: rule 3", "[verify]") {
   Plan plan = GoodPlan();
   // A lift waypoint moved down 20 mm with its fingers and contacts: rules 1 and 2 still
   // hold, the object's lowest vertex is 10 mm below the ground.
-  Waypoint& w = plan.waypoints[FirstOf(plan, "lift")];
+  Waypoint& w = plan.waypoints[FirstOf(plan, StepKind::kLift)];
   w.object_pose.y() -= 0.02;
   for (Vec2& f : w.fingers) f.y() -= 0.02;
   for (PlanContact& c : w.contacts) c.point.y() -= 0.02;
@@ -63,9 +63,9 @@ TEST_CASE("the object pushed into the ground: rule 3", "[verify]") {
 
 TEST_CASE("a ground contact that is not at a vertex on the ground: rule 2", "[verify]") {
   Plan plan = GoodPlan();
-  Waypoint& w = plan.waypoints[FirstOf(plan, "tip") + 3];
+  Waypoint& w = plan.waypoints[FirstOf(plan, StepKind::kTip) + 3];
   for (PlanContact& c : w.contacts) {
-    if (c.with == "ground") c.point.x() += 0.01;
+    if (c.with == Body::kGround) c.point.x() += 0.01;
   }
   const VerifyReport report = VerifyPlan(plan);
   CHECK_FALSE(report.valid);
@@ -94,7 +94,7 @@ TEST_CASE("contacts claiming more friction than the plan's: rule 2", "[verify]")
 
 TEST_CASE("a jump between waypoints: rule 5", "[verify]") {
   Plan plan = GoodPlan();
-  const std::size_t k = FirstOf(plan, "tip") + 10;
+  const std::size_t k = FirstOf(plan, StepKind::kTip) + 10;
   plan.waypoints.erase(plan.waypoints.begin() + static_cast<long>(k),
                        plan.waypoints.begin() + static_cast<long>(k + 5));
   const VerifyReport report = VerifyPlan(plan);
@@ -105,10 +105,10 @@ TEST_CASE("a jump between waypoints: rule 5", "[verify]") {
 
 TEST_CASE("missing finger contacts while tipping: rule 4", "[verify]") {
   Plan plan = GoodPlan();
-  const std::size_t k = FirstOf(plan, "tip") + 8;
+  const std::size_t k = FirstOf(plan, StepKind::kTip) + 8;
   auto& contacts = plan.waypoints[k].contacts;
   contacts.erase(std::remove_if(contacts.begin(), contacts.end(),
-                                [](const PlanContact& c) { return c.with != "ground"; }),
+                                [](const PlanContact& c) { return c.with != Body::kGround; }),
                  contacts.end());
   const VerifyReport report = VerifyPlan(plan);
   CHECK_FALSE(report.valid);
@@ -118,9 +118,9 @@ TEST_CASE("missing finger contacts while tipping: rule 4", "[verify]") {
 
 TEST_CASE("a finger contact with the wrong normal or off the boundary: rule 2", "[verify]") {
   Plan plan = GoodPlan();
-  Waypoint& w = plan.waypoints[FirstOf(plan, "tip") + 2];
+  Waypoint& w = plan.waypoints[FirstOf(plan, StepKind::kTip) + 2];
   for (PlanContact& c : w.contacts) {
-    if (c.with == "finger1") c.normal = Vec2(c.normal.y(), -c.normal.x());
+    if (c.with == Body::kFinger1) c.normal = Vec2(c.normal.y(), -c.normal.x());
   }
   VerifyReport report = VerifyPlan(plan);
   CHECK_FALSE(report.valid);
@@ -131,7 +131,7 @@ TEST_CASE("a finger contact with the wrong normal or off the boundary: rule 2", 
 TEST_CASE("end conditions: a pick must end lifted with a finger under the object", "[verify]") {
   Plan plan = GoodPlan();
   // Cut the lift off: the plan now ends on the ground.
-  plan.waypoints.resize(FirstOf(plan, "lift"));
+  plan.waypoints.resize(FirstOf(plan, StepKind::kLift));
   VerifyReport report = VerifyPlan(plan);
   CHECK_FALSE(report.valid);
   CHECK(report.rule == "end");
@@ -139,7 +139,7 @@ TEST_CASE("end conditions: a pick must end lifted with a finger under the object
 
 TEST_CASE("plan-level problems", "[verify]") {
   Plan plan = GoodPlan();
-  plan.status = "infeasible";
+  plan.status = PlanStatus::kInfeasible;
   CHECK(VerifyPlan(plan).rule == "plan");
   plan = GoodPlan();
   std::reverse(plan.polygon.begin(), plan.polygon.end());  // CW

@@ -180,7 +180,7 @@ HeldGrasp ContainerGrasp(double mu_finger_scale) {
   problem.mu_ground = 0.9;
   problem.mu_finger = 0.5;
   HeldGrasp grasp{SceneSpec{}, PlanAnalytic(problem)};
-  REQUIRE(grasp.plan.status == "solved");
+  REQUIRE(grasp.plan.status == PlanStatus::kSolved);
   const Waypoint& w = grasp.plan.waypoints.back();
   PhysicalPerturbation perturbation;
   perturbation.mu_finger_scale = mu_finger_scale;
@@ -189,7 +189,7 @@ HeldGrasp ContainerGrasp(double mu_finger_scale) {
   grasp.spec.object.pose = w.object_pose;
   grasp.spec.fingers.clear();
   for (const PlanContact& c : w.contacts) {
-    REQUIRE(c.with != "ground");
+    REQUIRE(c.with != Body::kGround);
     grasp.spec.fingers.push_back(c.point - grasp.plan.finger_radius * c.normal);
   }
   REQUIRE(grasp.spec.fingers.size() == 2);

@@ -97,7 +97,7 @@ TEST_CASE("thread counts: 0 is one per core, clamped to the trials; negative is 
   CHECK_THROWS_AS(TrialThreads(-1, 10), InputError);
   // An exception in a trial (here: the plan is not solved) reaches the caller.
   Plan unsolved;
-  unsolved.status = "infeasible";
+  unsolved.status = PlanStatus::kInfeasible;
   CHECK_THROWS_AS(RunTrials(unsolved, 4, PaperNoise(), 1, {}, nullptr, 2), InputError);
 }
 
@@ -192,9 +192,9 @@ TEST_CASE("suite reports: totals, CSV, Markdown and SVG agree with the rows", "[
   paper.trials = 5;
   paper.successes = 4;
   std::vector<SimulationRow> rows(3);
-  rows[0] = SimulationRow{"a_pick", "pick", "rubber", paper, "solved", "analytic", 10, 9, {{"slid_at_pivot", 1}}};
-  rows[1] = SimulationRow{"b_place", "place", "mdf", std::nullopt, "solved", "ompl:RRT", 10, 10, {}};
-  rows[2] = SimulationRow{"c_pick", "pick", "carpet", paper, "infeasible: no antipodal pair, at all", "analytic", 0, 0, {}};
+  rows[0] = SimulationRow{"a_pick", Task::kPick, "rubber", paper, "solved", "analytic", 10, 9, {{"slid_at_pivot", 1}}};
+  rows[1] = SimulationRow{"b_place", Task::kPlace, "mdf", std::nullopt, "solved", "ompl:RRT", 10, 10, {}};
+  rows[2] = SimulationRow{"c_pick", Task::kPick, "carpet", paper, "infeasible: no antipodal pair, at all", "analytic", 0, 0, {}};
   const SimulationTotals t = TotalsOf(rows);
   CHECK(t.pick_trials == 10);
   CHECK(t.pick_successes == 9);

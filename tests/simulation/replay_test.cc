@@ -34,14 +34,14 @@ void RequireSuccess(const SimulationResult& r) {
 // A verified plan of a bundled object by an OMPL planner, with the hybrid model's
 // options `model`.
 Plan OmplPlan(const std::string& planner, const std::string& object, double delta, const std::string& surface,
-              const std::string& task = "pick", const hybrid::ModelOptions& model = {}, std::uint64_t seed = 1) {
+              Task task = Task::kPick, const hybrid::ModelOptions& model = {}, std::uint64_t seed = 1) {
   OmplPlannerOptions options;
   options.planner = planner;
   options.seed = seed;
   options.time_limit = 20.0;  // generous: the search stops at its first plan
   options.model = model;
   Plan plan = PlanOmpl(test::BundledProblem(object, delta, surface, task), options);
-  REQUIRE(plan.status == "solved");
+  REQUIRE(plan.status == PlanStatus::kSolved);
   return plan;
 }
 
@@ -71,34 +71,34 @@ TEST_CASE("noise-free verified picks and places of bundled objects succeed", "[s
     const char* object;
     double delta;
     const char* surface;
-    const char* task;
+    Task task;
   };
-  for (const Case c : {Case{"beverage_container", 0.059, "rubber", "pick"},
-                       Case{"beverage_container", 0.059, "rubber", "place"},
-                       Case{"oil_can", 0.0605, "rubber", "pick"},
-                       Case{"bottle_brush", 0.051, "rubber", "pick"},
-                       Case{"metal_bar", 0.0255, "rubber", "pick"},  // parallel faces, zero clearance
-                       Case{"wool_spool", 0.056, "rubber", "pick"},
-                       Case{"potato_chip_carton", 0.0605, "mdf", "place"},
+  for (const Case c : {Case{"beverage_container", 0.059, "rubber", Task::kPick},
+                       Case{"beverage_container", 0.059, "rubber", Task::kPlace},
+                       Case{"oil_can", 0.0605, "rubber", Task::kPick},
+                       Case{"bottle_brush", 0.051, "rubber", Task::kPick},
+                       Case{"metal_bar", 0.0255, "rubber", Task::kPick},  // parallel faces, zero clearance
+                       Case{"wool_spool", 0.056, "rubber", Task::kPick},
+                       Case{"potato_chip_carton", 0.0605, "mdf", Task::kPlace},
                        // chords of parallel faces, the idle finger standing off
-                       Case{"aluminium_8020", 0.0255, "rubber", "pick"},
-                       Case{"cylinder", 0.0505, "rubber", "pick"},
-                       Case{"pencil_case", 0.0405, "rubber", "pick"},
-                       Case{"pasta_carton", 0.0755, "carpet", "pick"},
+                       Case{"aluminium_8020", 0.0255, "rubber", Task::kPick},
+                       Case{"cylinder", 0.0505, "rubber", Task::kPick},
+                       Case{"pencil_case", 0.0405, "rubber", Task::kPick},
+                       Case{"pasta_carton", 0.0755, "carpet", Task::kPick},
                        // cantilevers that sag on the compliant mount and hold
-                       Case{"beverage_container_50ml", 0.059, "rubber", "pick"},
-                       Case{"beverage_container_50ml", 0.059, "mdf", "place"},
+                       Case{"beverage_container_50ml", 0.059, "rubber", Task::kPick},
+                       Case{"beverage_container_50ml", 0.059, "mdf", Task::kPlace},
                        // lifts by the cap, on a chord of its sides (8-11 degrees): 9-10 x
                        // the weight between the fingers, on the mount's 7.5 N m/rad
-                       Case{"water_bottle", 0.0405, "carpet", "pick"},
-                       Case{"soap_container", 0.0255, "carpet", "pick"}}) {
+                       Case{"water_bottle", 0.0405, "carpet", Task::kPick},
+                       Case{"soap_container", 0.0255, "carpet", Task::kPick}}) {
     INFO(c.object << " " << c.task << " on " << c.surface);
     const Plan plan = BundledPlan(c.object, c.delta, c.surface, c.task);
     const SimulationResult r = SimulatePlan(plan);
     RequireSuccess(r);
     CHECK(r.max_pivot_slip < 0.003);
     CHECK(r.max_grasp_slip < 0.003);
-    if (std::string(c.task) == "pick") CHECK(r.final_height >= 0.005);
+    if (c.task == Task::kPick) CHECK(r.final_height >= 0.005);
     CHECK(r.sim_time > plan.waypoints.back().t);
   }
 }
@@ -111,7 +111,7 @@ TEST_CASE("a cap lift needs a mount that resists turning: the finger springs alo
   PlanningProblem problem = test::BundledProblem("water_bottle", 0.0405, "carpet");
   problem.gripper.hold_stiffness = INFINITY;
   const Plan plan = PlanAnalytic(problem);
-  REQUIRE(plan.status == "solved");
+  REQUIRE(plan.status == PlanStatus::kSolved);
   RequireSuccess(SimulatePlan(plan));
   SimulationSettings springs_alone;
   springs_alone.mount_rotation_stiffness = 0.0;
@@ -137,7 +137,7 @@ TEST_CASE("a lift far from the CoM rises by the hold's sag: ompl:KPIECE1's alumi
     options.seed = 3;
     options.time_limit = 20.0;
     const Plan plan = PlanOmpl(problem, options);
-    REQUIRE(plan.status == "solved");
+    REQUIRE(plan.status == PlanStatus::kSolved);
     const SimulationResult r = SimulatePlan(plan);
     heights[rigid] = r.final_height;
     if (rigid) {
@@ -170,7 +170,7 @@ TEST_CASE("cartons on a chord: fingers that only slide drag their faces and wedg
     INFO(c.object << " on rubber");
     AnalyticPlannerOptions touching;
     touching.tip_clearance = 0.0;
-    const Plan both_on = BundledPlan(c.object, c.delta, "rubber", "pick", touching);
+    const Plan both_on = BundledPlan(c.object, c.delta, "rubber", Task::kPick, touching);
     SimulationSettings sliding;
     sliding.fingers_turn = false;
     const SimulationResult dragged = SimulatePlan(both_on, sliding);
@@ -224,12 +224,12 @@ TEST_CASE("a place lets go away from the faces the fingers end on, not their las
   // to the other (edge 1), where it stands off through the last tip and comes back onto
   // the face only as the place ends. Backed off along its last listed contact's normal
   // (edge 3's), it would push the container along the ground after the release.
-  const Plan plan = OmplPlan("KPIECE1", "beverage_container", 0.059, "rubber", "place", NoCornerClearance(), 2);
+  const Plan plan = OmplPlan("KPIECE1", "beverage_container", 0.059, "rubber", Task::kPlace, NoCornerClearance(), 2);
   const Waypoint& end = plan.waypoints.back();
   Vec2 last_normal_B = Vec2::Zero();
   for (const Waypoint& w : plan.waypoints) {
     for (const PlanContact& c : w.contacts) {
-      if (c.with == "finger1") last_normal_B = Rotate(-w.object_pose.z(), c.normal);
+      if (c.with == Body::kFinger1) last_normal_B = Rotate(-w.object_pose.z(), c.normal);
     }
   }
   REQUIRE(last_normal_B.norm() > 0.5);
@@ -258,7 +258,7 @@ TEST_CASE("a finger the plan leaves on a face without force touches it in the re
   // listed. (Until session 11 it was seed 1's plan, a swing of about 280 degrees.) Replayed from the last waypoints of that swing on (the carton
   // at rest, finger 1 on it): without a displacement there, the finger's centre would
   // sit on the face, its surface a radius inside, and push the carton along the ground.
-  const Plan full = OmplPlan("PDST", "potato_chip_carton", 0.0605, "mdf", "place", NoCornerClearance(), 4);
+  const Plan full = OmplPlan("PDST", "potato_chip_carton", 0.0605, "mdf", Task::kPlace, NoCornerClearance(), 4);
   const Waypoint& end = full.waypoints.back();
   const Polygon polygon(full.polygon);
   const auto body = [](const Waypoint& w, const Vec2& p_W) {
@@ -266,7 +266,7 @@ TEST_CASE("a finger the plan leaves on a face without force touches it in the re
   };
   REQUIRE(polygon.BoundaryDistance(body(end, end.fingers[1])) < 1e-7);
   const auto lists_finger2 = [](const Waypoint& w) {
-    return std::any_of(w.contacts.begin(), w.contacts.end(), [](const PlanContact& c) { return c.with == "finger2"; });
+    return std::any_of(w.contacts.begin(), w.contacts.end(), [](const PlanContact& c) { return c.with == Body::kFinger2; });
   };
   CHECK_FALSE(lists_finger2(end));
   // The swing's last 5 waypoints before the release: finger 2 off the object.
@@ -274,7 +274,7 @@ TEST_CASE("a finger the plan leaves on a face without force touches it in the re
   plan.waypoints.erase(plan.waypoints.begin(), plan.waypoints.end() - 6);
   for (std::size_t k = 0; k + 1 < plan.waypoints.size(); ++k) {
     const Waypoint& w = plan.waypoints[k];
-    REQUIRE(plan.steps[static_cast<std::size_t>(w.step)].kind == "regrasp");
+    REQUIRE(plan.steps[static_cast<std::size_t>(w.step)].kind == StepKind::kRegrasp);
     REQUIRE_FALSE(lists_finger2(w));
     REQUIRE(polygon.BoundaryDistance(body(w, w.fingers[1])) > 1e-4);
   }
@@ -306,7 +306,7 @@ TEST_CASE("a regrasp swings the moving finger's centre about the staying finger'
       ReadPlanFile(std::string(TIPPICK_TEST_DATA_DIR) + "/plans/potato_chip_carton_mdf_place_swing.json");
   REQUIRE(VerifyPlan(plan).valid);
   std::size_t swing = 0;
-  while (swing < plan.steps.size() && !(plan.steps[swing].kind == "regrasp" && plan.steps[swing].about == "finger2"))
+  while (swing < plan.steps.size() && !(plan.steps[swing].kind == StepKind::kRegrasp && plan.steps[swing].about == Body::kFinger2))
     ++swing;
   REQUIRE(swing < plan.steps.size());
   std::vector<SimulationSample> trace;
@@ -339,10 +339,10 @@ double NearestCornerPass(const Plan& plan, double ends) {
   };
   for (const Waypoint& w : plan.waypoints) {
     const PlanStep& step = plan.steps[static_cast<std::size_t>(w.step)];
-    const int move = step.about == "finger1" ? 1 : 0;
-    const std::string name = move == 1 ? "finger2" : "finger1";
+    const int move = step.about == Body::kFinger1 ? 1 : 0;
+    const Body name = move == 1 ? Body::kFinger2 : Body::kFinger1;
     const bool off = std::none_of(w.contacts.begin(), w.contacts.end(), [&](const PlanContact& c) { return c.with == name; });
-    if (step.kind == "regrasp" && off) {
+    if (step.kind == StepKind::kRegrasp && off) {
       stretch.push_back(Rotate(-w.object_pose.z(), Vec2(w.fingers[move] - w.object_pose.head<2>())));
     } else if (!stretch.empty()) {
       finish();
@@ -366,7 +366,7 @@ TEST_CASE("a regrasp swing keeps clear of the object's corners: one that grazes 
   const SimulationResult caught = SimulatePlan(grazing);
   CHECK_FALSE(caught.success);
   CHECK(caught.reason == FailureReason::kSlidAtPivot);
-  const Plan clear = OmplPlan("KPIECE1", "beverage_container_50ml", 0.059, "mdf", "place");
+  const Plan clear = OmplPlan("KPIECE1", "beverage_container_50ml", 0.059, "mdf", Task::kPlace);
   CHECK(NearestCornerPass(clear, 0.0015) >= hybrid::ModelOptions{}.swing_clearance - 1e-9);
   RequireSuccess(SimulatePlan(clear));
 }
@@ -428,7 +428,7 @@ TEST_CASE("a placement error lands both fingers on the object: the guarded appro
   CHECK(cup.BoundaryDistance(finger2_B(up)) < 1e-9);
   CHECK_FALSE(cup.ContainsStrictly(finger2_B(up), 1e-9));
   // A place starts held: nothing to guard.
-  const GuardedPlacement place = GuardedApproach(BundledPlan("sip_cup", 0.072, "rubber", "place"), Vec2(0, 0.0008));
+  const GuardedPlacement place = GuardedApproach(BundledPlan("sip_cup", 0.072, "rubber", Task::kPlace), Vec2(0, 0.0008));
   CHECK(place.turn == 0.0);
   CHECK(place.offset.isApprox(Vec2(0, 0.0008)));
 }
@@ -492,7 +492,7 @@ TEST_CASE("a plan that relies on the fingers squeezing fails: the ABS cone in th
   // cone); allowed, it passes the plan format's rules, and the physics drops it.
   AnalyticPlannerOptions paper;
   paper.allow_squeeze = true;
-  const SimulationResult r = SimulatePlan(BundledPlan("abs_cone", 0.0345, "carpet", "pick", paper));
+  const SimulationResult r = SimulatePlan(BundledPlan("abs_cone", 0.0345, "carpet", Task::kPick, paper));
   INFO(FailureReasonName(r.reason) << ": " << r.message << " at t = " << r.failure_time);
   CHECK_FALSE(r.success);
   CHECK(r.reason != FailureReason::kNone);
@@ -504,7 +504,7 @@ TEST_CASE("a CoM moved outside the edge the object is placed on fails", "[simula
   // cannot rest on its base after release and falls over; 30 mm off, it still rests.
   // (A held grasp is not the support to move the CoM out of: the fingers hold even a
   // CoM 120 mm down the container's axis, sagging, a finger nowhere slipping.)
-  const Plan place = BundledPlan("beverage_container", 0.059, "rubber", "place");
+  const Plan place = BundledPlan("beverage_container", 0.059, "rubber", Task::kPlace);
   for (const double x : {-0.04, 0.04}) {
     PhysicalPerturbation outside;
     outside.com_offset = Vec2(x, 0);

@@ -13,7 +13,7 @@ namespace tippick::test {
 /// The planning problem of a bundled object (data/benchmarks/table1.yaml deltas), as
 /// `tippick plan OBJECT --delta D --surface S` poses it.
 inline PlanningProblem BundledProblem(const std::string& object, double delta, const std::string& surface,
-                                      const std::string& task = "pick") {
+                                      Task task = Task::kPick) {
   const SurfaceTable surfaces = BundledSurfaces();
   const ObjectModel model =
       ReadObjectFile(std::string(TIPPICK_SOURCE_DATA_DIR) + "/objects/" + object + ".yaml", surfaces);
@@ -27,9 +27,9 @@ inline PlanningProblem BundledProblem(const std::string& object, double delta, c
 
 /// A verified analytic plan of a bundled object.
 inline Plan BundledPlan(const std::string& object, double delta, const std::string& surface,
-                        const std::string& task = "pick", const AnalyticPlannerOptions& options = {}) {
+                        Task task = Task::kPick, const AnalyticPlannerOptions& options = {}) {
   Plan plan = PlanAnalytic(BundledProblem(object, delta, surface, task), options);
-  REQUIRE(plan.status == "solved");
+  REQUIRE(plan.status == PlanStatus::kSolved);
   return plan;
 }
 

@@ -18,7 +18,7 @@ class PlanBuilder {
  public:
   explicit PlanBuilder(double delta) { plan_.delta = delta; }
 
-  int Step(const std::string& kind, const Vec2& pole = Vec2::Zero()) {
+  int Step(StepKind kind, const Vec2& pole = Vec2::Zero()) {
     PlanStep step;
     step.kind = kind;
     step.pole = pole;
@@ -37,7 +37,7 @@ class PlanBuilder {
 
   // Tip: the end-effector turns rigidly about the pole by `turn`.
   void Tip(const Vec2& pole, double turn, int n) {
-    Step("tip", pole);
+    Step(StepKind::kTip, pole);
     const Vec2 f1 = last_f1_;
     const double phi = last_phi_;
     for (int i = 1; i <= n; ++i) Add(pole + Rotate(turn * i / n, f1 - pole), phi + turn * i / n);
@@ -45,7 +45,7 @@ class PlanBuilder {
 
   // Regrasp about finger 1: finger 2 swings, finger 1 stays.
   void Regrasp(double turn, int n) {
-    Step("regrasp");
+    Step(StepKind::kRegrasp);
     const Vec2 f1 = last_f1_;
     const double phi = last_phi_;
     for (int i = 1; i <= n; ++i) Add(f1, phi + turn * i / n);
@@ -53,7 +53,7 @@ class PlanBuilder {
 
   // Lift straight up by `rise`.
   void LiftUp(double rise, int n) {
-    Step("lift");
+    Step(StepKind::kLift);
     const Vec2 f1 = last_f1_;
     const double phi = last_phi_;
     for (int i = 1; i <= n; ++i) Add(f1 + Vec2(0, rise * i / n), phi);
@@ -61,7 +61,7 @@ class PlanBuilder {
 
   // "Lift" the way the arm can: finger 1 on the circle about `centre`, phi fixed.
   void LiftOnCircle(const Vec2& centre, double turn, int n) {
-    Step("lift");
+    Step(StepKind::kLift);
     const Vec2 f1 = last_f1_;
     const double phi = last_phi_;
     for (int i = 1; i <= n; ++i) Add(centre + Rotate(turn * i / n, f1 - centre), phi);
@@ -90,7 +90,7 @@ const Vec2 kPole(0.02, 0.0);
 // about finger 1, then a lift that the arm can or cannot follow.
 Plan PickPlan(bool straight_lift) {
   PlanBuilder b(0.06);
-  b.Step("approach");
+  b.Step(StepKind::kApproach);
   b.Add(kPole + 0.05 * Vec2(std::cos(2.0), std::sin(2.0)), 0.2);
   b.Tip(kPole, -0.5, 20);
   b.Regrasp(0.8, 25);
@@ -399,7 +399,7 @@ TEST_CASE("a base at a given point makes the tip unreachable when it is not the 
 TEST_CASE("plans that cannot be timed are outcomes, not errors", "[trajectory]") {
   Plan plan = PickPlan(false);
   SECTION("not solved") {
-    plan.status = "infeasible";
+    plan.status = PlanStatus::kInfeasible;
     plan.reason = "no antipodal pair";
     const PlanTrajectory timed = TimePlan(plan, EndEffectorLimits{}, std::nullopt);
     CHECK_FALSE(timed.ok);
@@ -407,7 +407,7 @@ TEST_CASE("plans that cannot be timed are outcomes, not errors", "[trajectory]")
   }
   SECTION("first_pole with no tip step") {
     for (PlanStep& step : plan.steps) {
-      if (step.kind == "tip") step.kind = "regrasp";
+      if (step.kind == StepKind::kTip) step.kind = StepKind::kRegrasp;
     }
     const PlanTrajectory timed = TimePlan(plan, EndEffectorLimits{}, TestArm());
     CHECK_FALSE(timed.ok);
@@ -440,7 +440,7 @@ TEST_CASE("malformed plans throw InputError naming the field", "[trajectory]") {
 
 TEST_CASE("phi is unwrapped along the plan", "[trajectory]") {
   PlanBuilder b(0.05);
-  b.Step("approach");
+  b.Step(StepKind::kApproach);
   b.Add(Vec2(0, 0.05), 3.0);
   b.Regrasp(0.6, 10);  // through +pi: atan2 jumps to -pi, the path must not
   const PlanTrajectory timed = TimePlan(b.plan(), EndEffectorLimits{}, std::nullopt);

@@ -20,7 +20,7 @@ struct BenchCase {
   std::optional<std::string> surface;  ///< ground surface name
   std::optional<double> mu_ground;     ///< overrides surface
   std::optional<double> mu_finger;     ///< default the object file's
-  std::string task = "pick";
+  Task task = Task::kPick;
   std::optional<std::string> scene;    ///< scene file
   std::optional<int> rest_edge;
 };

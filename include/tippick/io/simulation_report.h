@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "tippick/planning/plan.h"
+
 namespace tippick {
 
 /// A row of the paper's Table I (data/benchmarks/table1_paper.csv).
@@ -27,7 +29,7 @@ std::vector<PaperRow> ReadPaperTable(const std::string& path);
 /// One case of the suite in simulation.
 struct SimulationRow {
   std::string name;                ///< the case's name
-  std::string task;                ///< "pick" or "place"
+  Task task = Task::kPick;
   std::string surface;             ///< surface name, or "mu=..." when given as a number
   std::optional<PaperRow> paper;   ///< the paper's row for this case, when known
   std::string plan_status;         ///< "solved", or why no plan (then no trials)

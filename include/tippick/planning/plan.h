@@ -2,6 +2,7 @@
 /// A plan as written to and read from a plan file (docs/spec/plan-format.md).
 
 #include <array>
+#include <ostream>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -10,21 +11,72 @@
 
 namespace tippick {
 
-/// One atomic operation of a plan.
+/// What a plan does: pick the object off the ground, or place it (a pick reversed).
+enum class Task { kPick, kPlace };
+
+/// The outcome of planning: a plan, no plan exists, or none was found in time.
+enum class PlanStatus { kSolved, kInfeasible, kTimeout };
+
+/// The kind of one atomic operation.
+enum class StepKind { kApproach, kTip, kRegrasp, kLift, kTouchdown, kRelease };
+
+/// A tip's type (Sec. IV-B of the paper): the finger couple imparts a CCW moment (I)
+/// while the CoM is right of the pivot, a CW one (II) once it is left.
+enum class TipType { kI, kII };
+
+/// The way a tip turns the object: counter-clockwise or clockwise.
+enum class TurnDirection { kCcw, kCw };
+
+/// A body that touches the object: the ground or one of the two fingers.
+enum class Body { kGround, kFinger1, kFinger2 };
+
+/// The plan file's word for each value ("pick", "solved", "tip", "I", "ccw", "finger1", ...).
+const char* ToString(Task task);
+const char* ToString(PlanStatus status);
+const char* ToString(StepKind kind);
+const char* ToString(TipType type);
+const char* ToString(TurnDirection direction);
+const char* ToString(Body body);
+
+/// Streams the plan file's word (for messages and test output).
+template <typename Enum, typename = decltype(ToString(Enum{}))>
+std::ostream& operator<<(std::ostream& os, Enum value) {
+  return os << ToString(value);
+}
+
+/// The other tip type, turn direction (a mirror or a reversal swaps them).
+inline TipType Other(TipType t) { return t == TipType::kI ? TipType::kII : TipType::kI; }
+inline TurnDirection Other(TurnDirection d) {
+  return d == TurnDirection::kCcw ? TurnDirection::kCw : TurnDirection::kCcw;
+}
+
+/// Finger 1 or 2 (index 0 or 1) as a contact body.
+inline Body FingerBody(int index) { return index == 0 ? Body::kFinger1 : Body::kFinger2; }
+inline bool IsFinger(Body body) { return body != Body::kGround; }
+
+/// One atomic operation of a plan. The fields after `kind` mean something only for the
+/// kinds named.
 struct PlanStep {
-  std::string kind;       ///< approach, tip, regrasp, lift, touchdown, release
-  std::string type;       ///< tip: "I" (couple imparts CCW moment) or "II" (CW)
-  int pivot = -1;         ///< tip: object vertex on the ground
-  std::string direction;  ///< tip: "ccw" or "cw"
-  Vec2 pole = Vec2::Zero();  ///< tip: world point the end-effector rotates about
-  std::string about;      ///< regrasp: "finger1" or "finger2", the finger that stays
-  int from_edge = -1;     ///< regrasp: edge the moving finger leaves
-  int to_edge = -1;       ///< regrasp: edge it lands on
+  StepKind kind = StepKind::kApproach;
+  TipType type = TipType::kI;                    ///< tip
+  int pivot = -1;                                ///< tip: object vertex on the ground
+  TurnDirection direction = TurnDirection::kCcw; ///< tip
+  Vec2 pole = Vec2::Zero();                      ///< tip: world point the end-effector rotates about
+  Body about = Body::kFinger1;                   ///< regrasp: the finger that stays
+  int from_edge = -1;                            ///< regrasp: edge the moving finger leaves
+  int to_edge = -1;                              ///< regrasp: edge it lands on
 };
+
+/// A step of `kind` with no other fields set.
+[[nodiscard]] inline PlanStep MakeStep(StepKind kind) {
+  PlanStep step;
+  step.kind = kind;
+  return step;
+}
 
 /// A contact acting on the object at a waypoint, world frame.
 struct PlanContact {
-  std::string with;  ///< "ground", "finger1", "finger2"
+  Body with = Body::kGround;
   Vec2 point = Vec2::Zero();
   Vec2 normal = Vec2(0, 1);  ///< unit, into the object
   double mu = 0.0;
@@ -39,14 +91,13 @@ struct Waypoint {
   std::vector<PlanContact> contacts;
 };
 
-/// The first of `w`'s contacts with `with` ("ground", "finger1" or "finger2"), or
-/// nullptr when it lists none.
-const PlanContact* FindContact(const Waypoint& w, const std::string& with);
+/// The first of `w`'s contacts with `with`, or nullptr when it lists none.
+const PlanContact* FindContact(const Waypoint& w, Body with);
 
 /// Everything a plan file holds.
 struct Plan {
-  std::string task = "pick";      ///< "pick" or "place"
-  std::string status = "solved";  ///< "solved", "infeasible", "timeout"
+  Task task = Task::kPick;
+  PlanStatus status = PlanStatus::kSolved;
   std::string reason;
   std::string planner = "analytic";
   std::uint64_t seed = 0;

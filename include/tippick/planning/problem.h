@@ -62,7 +62,7 @@ struct PlanningProblem {
   int rest_edge = -1;      ///< resting edge at the start (hull edge index); -1: choose
   Scene scene;             ///< obstacles and the CoM's start x; default: bare ground, x = 0
   GripperGeometry gripper_body;  ///< the gripper beyond the fingers, for collisions
-  std::string task = "pick";  ///< "pick" or "place"
+  Task task = Task::kPick;
   /// The arm that executes the plan (OMPL planners: reach and joint limits in every
   /// state; docs/planner.md, "Arm"). None: an ideal arm that takes any finger pose.
   std::optional<DdArm> arm;
