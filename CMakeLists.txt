@@ -42,6 +42,11 @@ set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_FULL_LIBDIR}")
 add_library(tippick SHARED
   src/geometry/polygon.cc
   src/geometry/mesh_reader.cc
+  src/geometry/mesh_text.cc
+  src/geometry/mesh_off.cc
+  src/geometry/mesh_obj.cc
+  src/geometry/mesh_stl.cc
+  src/geometry/mesh_ply.cc
   src/geometry/mesh_projection.cc
   src/geometry/convex_partition.cc
   src/mechanics/contact.cc
