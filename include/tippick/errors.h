@@ -1,5 +1,6 @@
 #pragma once
-/// Typed errors for bad user input. Planning outcomes are values, never exceptions.
+/// Typed errors: bad user input (InputError) and internal failures (InternalError).
+/// Planning outcomes (infeasible, timeout) are values, never exceptions.
 
 #include <stdexcept>
 #include <string>
@@ -32,5 +33,13 @@ class InputError : public std::runtime_error {
 [[noreturn]] inline void ThrowUnreadable(const std::string& message) {
   throw InputError(InputErrorKind::kUnreadable, message);
 }
+
+/// A failure of tippick itself, not of its input: a result that breaks an invariant
+/// the library guarantees (a search's path that does not replay, a finished plan that
+/// fails its own verification). The CLI reports it as an internal error (exit 70).
+class InternalError : public std::logic_error {
+ public:
+  explicit InternalError(const std::string& message) : std::logic_error(message) {}
+};
 
 }  // namespace tippick

@@ -24,8 +24,10 @@
 #include "tippick/errors.h"
 #include "tippick/mechanics/antipodal.h"
 #include "tippick/mechanics/equilibrium.h"
+#include "planning/grasp_geometry.h"
 #include "planning/quasistatic.h"
 #include "planning/standoff.h"
+#include "planning/start_edges.h"
 #include "planning/timing.h"
 
 namespace tippick::hybrid {
@@ -119,20 +121,11 @@ struct Model::Impl {
   // Boundary points at distance r from c_B, in boundary order after arc length u.
   std::vector<BoundaryPoint> Hits(const Vec2& c_B, double r, double u) const {
     std::vector<BoundaryPoint> hits;
-    for (int i = 0; i < n; ++i) {
-      const Vec2 a = poly.vertex(i), d = poly.vertex(i + 1) - a;
-      // |a + t d - c| = r  ->  t^2 |d|^2 + 2 t d.(a - c) + |a - c|^2 - r^2 = 0
-      const double qa = d.squaredNorm(), qb = 2 * d.dot(a - c_B), qc = (a - c_B).squaredNorm() - r * r;
-      const double disc = qb * qb - 4 * qa * qc;
-      if (disc < 0) continue;
-      for (const double sign : {-1.0, 1.0}) {
-        const double t = (-qb + sign * std::sqrt(disc)) / (2 * qa);
-        if (t < -1e-12 || t > 1 + 1e-12) continue;
-        const BoundaryPoint b = Point(i, std::clamp(t, 0.0, 1.0));
-        const bool seen = std::any_of(hits.begin(), hits.end(),
-                                      [&](const BoundaryPoint& h) { return (h.p_B - b.p_B).norm() < kSame; });
-        if (!seen) hits.push_back(b);
-      }
+    for (const CircleHit& hit : CircleHits(poly, c_B, r)) {
+      const BoundaryPoint b = Point(hit.edge, std::clamp(hit.t, 0.0, 1.0));
+      const bool seen = std::any_of(hits.begin(), hits.end(),
+                                    [&](const BoundaryPoint& h) { return (h.p_B - b.p_B).norm() < kSame; });
+      if (!seen) hits.push_back(b);
     }
     auto after = [&](const BoundaryPoint& b) {
       const double d = std::fmod(b.s - u + perimeter, perimeter);
@@ -261,24 +254,12 @@ struct Model::Impl {
     return arc->At(1.0) - arc->At(0.0);
   }
 
-  std::vector<Vec2> VerticesW(const Vec3& pose) const {
-    const double c = std::cos(pose.z()), si = std::sin(pose.z());
-    std::vector<Vec2> out;
-    out.reserve(static_cast<std::size_t>(n));
-    for (const Vec2& p : poly.vertices()) {
-      out.emplace_back(c * p.x() - si * p.y() + pose.x(), si * p.x() + c * p.y() + pose.y());
-    }
-    return out;
-  }
+  std::vector<Vec2> VerticesW(const Vec3& pose) const { return WorldVertices(poly, pose); }
 
   // --- mechanics --------------------------------------------------------------------
 
   std::vector<Contact> GroundContacts(const std::vector<Vec2>& vertices_W) const {
-    std::vector<Contact> out;
-    for (const Vec2& v : vertices_W) {
-      if (v.y() <= kOnGround) out.push_back(Contact{Vec2(v.x(), 0.0), Vec2(0, 1), problem.mu_ground});
-    }
-    return out;
+    return quasistatic::GroundContacts(vertices_W, problem.mu_ground);
   }
 
   Contact FingerContact(const BoundaryPoint& f, const Vec3& pose, double mu) const {
@@ -691,24 +672,6 @@ struct Model::Impl {
     return phi;
   }
 
-  // Rotation (rad, >= 0) in direction dir about pivot p until another vertex lands.
-  double SwitchAngle(const std::vector<Vec2>& vertices, int p, double dir, int* landing) const {
-    double best = INFINITY;
-    const Vec2 pivot_W = vertices[static_cast<std::size_t>(p)];
-    for (int i = 0; i < n; ++i) {
-      if (i == p) continue;
-      const Vec2 d = vertices[static_cast<std::size_t>(i)] - pivot_W;
-      if (d.norm() < 1e-12) continue;
-      const double up = std::atan2(std::max(d.y(), 0.0), d.x());  // in [0, pi]
-      const double phi = dir > 0 ? kPi - up : up;
-      if (phi > 1e-12 && phi < best) {
-        best = phi;
-        *landing = i;
-      }
-    }
-    return best;
-  }
-
   State Tip(const State& s, const Control& c, Trace* trace) const {
     if (s.grasp >= kMaxModes || s.pivot >= n) return Broken(s);
     const double total = std::abs(c.a) * options.max_tip;
@@ -754,7 +717,7 @@ struct Model::Impl {
       const std::vector<Vec2> vertices = VerticesW(pose);
       const Vec2 pivot_W(cur.x, 0.0);
       int landing = -1;
-      const double to_switch = SwitchAngle(vertices, cur.pivot, dir, &landing);
+      const double to_switch = quasistatic::SwitchAngle(vertices, cur.pivot, dir, &landing);
       double phi = std::min(total - turned, MaxIncrement(pose, pivot_W, *f, standoff_turns));
       const bool switching = to_switch <= phi;
       if (switching) phi = to_switch;
@@ -1039,41 +1002,8 @@ bool Model::IsValid(const State& s) const { return impl_->IsValid(s); }
 
 std::vector<State> Model::StartStates() const {
   const Impl& m = *impl_;
-  const std::vector<RestingEdge> resting = StableRestingEdges(m.poly, m.com_B);
-  if (resting.empty()) ThrowInvalidData(m.problem.object.name + ": the object has no stable resting edge");
-  std::vector<RestingEdge> edges;
-  if (m.problem.rest_edge >= 0) {
-    for (const RestingEdge& e : resting) {
-      if (e.index == m.problem.rest_edge) edges.push_back(e);
-    }
-    if (edges.empty()) {
-      ThrowInvalidData("rest edge " + std::to_string(m.problem.rest_edge) + " is not a stable resting edge of " +
-                       m.problem.object.name);
-    }
-  } else {
-    // The object's own bottom first (the edge running most nearly along +x), then
-    // the others, most stable first.
-    std::size_t bottom = 0;
-    double best_cos = -2.0;
-    for (std::size_t k = 0; k < resting.size(); ++k) {
-      const Vec2 d = (m.poly.vertex(resting[k].end_vertex) - m.poly.vertex(resting[k].index)).normalized();
-      if (d.x() > best_cos + 1e-12) {
-        best_cos = d.x();
-        bottom = k;
-      }
-    }
-    edges.push_back(resting[bottom]);
-    std::vector<RestingEdge> others;
-    for (std::size_t k = 0; k < resting.size(); ++k) {
-      if (k != bottom) others.push_back(resting[k]);
-    }
-    std::stable_sort(others.begin(), others.end(),
-                     [](const RestingEdge& a, const RestingEdge& b) { return a.margin > b.margin; });
-    edges.insert(edges.end(), others.begin(), others.end());
-  }
   std::vector<State> out;
-  for (std::size_t k = 0; k < edges.size(); ++k) {
-    const RestingEdge& e = edges[k];
+  for (const RestingEdge& e : StartEdges(m.problem, m.world)) {
     // Hull edge i -> j on the ground (the object above it, so i is its left end),
     // the CoM at start_x.
     State s;
@@ -1082,14 +1012,6 @@ std::vector<State> Model::StartStates() const {
     s.grasp = kNoGrasp;
     const Vec2 com = Rotate(s.theta, m.com_B - m.poly.vertex(e.index));
     s.x = m.problem.scene.start_x - com.x();
-    if (m.obstacles) {
-      std::vector<Vec2> at_start = m.VerticesW(m.Pose(s));
-      if (k == 0) {
-        ValidateSceneStart(m.problem.scene, Polygon(at_start));  // the object as placed: bad input
-      } else if (m.world.ObjectCollides(m.poly, m.Pose(s))) {
-        continue;
-      }
-    }
     out.push_back(s);
   }
   return out;

@@ -128,7 +128,14 @@ std::vector<BenchPlannerResult> RunBenchmark(const std::string& experiment, cons
     } else if (p->getProblemDefinition()->hasExactSolution()) {
       plan = setup.BlankPlan(name, settings.seed);
       const auto* path = p->getProblemDefinition()->getSolutionPath()->as<oc::PathControl>();
-      have_plan = setup.ToPlan(*path, true, &plan, nullptr).empty();  // verifies, checks collisions
+      // ToPlan verifies and checks collisions; a path it refuses (an internal error of
+      // the model) is what the log's "verified" column counts, so it is recorded, not thrown.
+      try {
+        setup.ToPlan(*path, true, &plan, nullptr);
+        have_plan = true;
+      } catch (const InternalError&) {
+        have_plan = false;
+      }
     }
     const bool solved = p->getProblemDefinition()->hasExactSolution();
     r.solved += solved;

@@ -18,6 +18,7 @@
 // RNG, not seedable from outside).
 
 #include "ompl_hybrid.h"
+#include "planning/finish.h"
 #include "planning/number_text.h"
 #include "planning/timing.h"
 
@@ -392,7 +393,7 @@ Plan HybridSetup::BlankPlan(const std::string& planner, std::uint64_t seed) cons
   return PlanSkeleton(model_->problem(), planner, seed);
 }
 
-std::string HybridSetup::ToPlan(const oc::PathControl& path, bool simplify, Plan* plan, OmplPlanInfo* info) const {
+void HybridSetup::ToPlan(const oc::PathControl& path, bool simplify, Plan* plan, OmplPlanInfo* info) const {
   const Model& model = *model_;
   const double step = setup_->getSpaceInformation()->getPropagationStepSize();
   // The path's operations, each path segment's first with the path's own state there.
@@ -445,7 +446,7 @@ std::string HybridSetup::ToPlan(const oc::PathControl& path, bool simplify, Plan
     State end;
     return replay_to(list, trace, &end) && model.IsLifted(end);
   };
-  if (!replay(ops, nullptr)) return "internal error: the search's path does not replay in the model";
+  if (!replay(ops, nullptr)) throw InternalError("the OMPL search's path does not replay in the model");
   const int found = static_cast<int>(ops.size());
   if (simplify) {
     // Greedy, deterministic: drop runs of operations the rest of the plan does not
@@ -500,22 +501,22 @@ std::string HybridSetup::ToPlan(const oc::PathControl& path, bool simplify, Plan
   }
   hybrid::Trace trace;
   replay(ops, &trace);
-  plan->steps = trace.steps;
-  plan->waypoints = trace.waypoints;
-  if (model.problem().task == Task::kPlace) ReverseIntoPlace(*plan);
-  SlowStopsNearBalance(plan);
-  const VerifyReport report = VerifyPlan(*plan);
-  if (!report.valid) return "internal error: the plan failed verification: " + report.violation;
   const PlanningProblem& p = model.problem();
-  const std::string hit = CollisionWorld(p.scene).FirstCollision(*plan, p.gripper_body);
-  if (!hit.empty()) return "internal error: " + hit;
+  const quasistatic::FinishResult finished =
+      quasistatic::FinishPlan(p, CollisionWorld(p.scene), std::move(trace.steps), std::move(trace.waypoints), plan);
+  // The model certified every state, so a plan it refuses is the model's fault.
+  if (finished.failure == quasistatic::FinishFailure::kVerification) {
+    throw InternalError("the OMPL plan failed verification: " + finished.message);
+  }
+  if (finished.failure == quasistatic::FinishFailure::kCollision) {
+    throw InternalError("the OMPL plan collides: " + finished.message);
+  }
   if (info) {
     info->operations = static_cast<int>(ops.size());
     info->operations_found = found;
     info->regrasps = trace.regrasps;
     info->min_margin = trace.min_margin;
   }
-  return "";
 }
 
 }  // namespace tippick::omplx
@@ -583,13 +584,7 @@ Plan PlanOmpl(const PlanningProblem& problem, const OmplPlannerOptions& options,
     }
     return finish(plan);
   }
-  const std::string failure = setup.ToPlan(ss.getSolutionPath(), options.simplify, &plan, info);
-  if (!failure.empty()) {
-    plan.status = PlanStatus::kInfeasible;
-    plan.reason = failure;
-    plan.steps.clear();
-    plan.waypoints.clear();
-  }
+  setup.ToPlan(ss.getSolutionPath(), options.simplify, &plan, info);
   return finish(plan);
 }
 

@@ -45,9 +45,10 @@ class HybridSetup {
   Plan BlankPlan(const std::string& planner, std::uint64_t seed) const;
 
   /// Replays a solution path through the model (simplified if asked), records it
-  /// densely, reverses it for a place, and verifies it (and its collisions). Fills
-  /// plan.steps/waypoints and returns the empty string, or returns why not.
-  std::string ToPlan(const ompl::control::PathControl& path, bool simplify, Plan* plan, OmplPlanInfo* info) const;
+  /// densely and finishes it (quasistatic::FinishPlan: reversed for a place, verified,
+  /// checked for collisions) into plan.steps/waypoints. Throws InternalError when the
+  /// path does not replay or the finished plan is refused: the model certified it.
+  void ToPlan(const ompl::control::PathControl& path, bool simplify, Plan* plan, OmplPlanInfo* info) const;
 
  private:
   std::unique_ptr<hybrid::Model> model_;

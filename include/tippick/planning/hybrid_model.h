@@ -101,10 +101,10 @@ class Model {
   int vertex_count() const;
   double perimeter() const;
 
-  /// Start states: the object resting on each stable edge (the problem's rest edge
-  /// only, when it names one), with the CoM at the scene's start_x, no grasp, and
-  /// not overlapping an obstacle. The first is the default edge (the object's own
-  /// bottom, as the analytic planner chooses). Throws InputError when the object as
+  /// Start states: the object resting on each start edge of the analytic planner
+  /// (quasistatic::StartEdges: the problem's rest edge, or the object's own bottom and
+  /// then the others, most stable first, at most 8, none overlapping an obstacle), with
+  /// the CoM at the scene's start_x and no grasp. Throws InputError when the object as
   /// placed on its first start edge overlaps an obstacle.
   std::vector<State> StartStates() const;
 
