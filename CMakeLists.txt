@@ -67,6 +67,10 @@ add_library(tippick SHARED
   src/planning/verify.cc
   src/planning/collision.cc
   src/planning/hybrid_model.cc
+  src/planning/hybrid_geometry.cc
+  src/planning/hybrid_certify.cc
+  src/planning/hybrid_record.cc
+  src/planning/hybrid_operations.cc
   src/planning/ompl_hybrid.cc
   src/planning/ompl_benchmark.cc
   src/kinematics/dd_arm.cc
@@ -190,7 +194,8 @@ if(TIPPICK_BUILD_TESTS)
     tests/golden/replay_golden_test.cc
   )
   target_link_libraries(tippick_tests PRIVATE tippick Catch2::Catch2 CGAL::CGAL)
-  target_include_directories(tippick_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  # The tests reach the library's private headers (src/) as Box2D's tests do.
+  target_include_directories(tippick_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_definitions(tippick_tests PRIVATE
     TIPPICK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tests/data"
     TIPPICK_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

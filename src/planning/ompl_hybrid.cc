@@ -393,65 +393,65 @@ Plan HybridSetup::BlankPlan(const std::string& planner, std::uint64_t seed) cons
   return PlanSkeleton(model_->problem(), planner, seed);
 }
 
-void HybridSetup::ToPlan(const oc::PathControl& path, bool simplify, Plan* plan, OmplPlanInfo* info) const {
-  const Model& model = *model_;
-  const double step = setup_->getSpaceInformation()->getPropagationStepSize();
-  // The path's operations, each path segment's first with the path's own state there.
-  // PDST takes two states within float epsilon of each other for one
-  // (findDurationAndAncestor), so its path may join motions at states a few nm apart
-  // that the operations from the start do not reproduce; a regrasp then lands from one
-  // and fails from the other by rounding, or a later operation of the segment does (the
-  // search made them all from the path's state). Where the path's own state at a
-  // segment's start differs from the replayed one but is within kJoin of it, the replay
-  // goes on from the path's state (the result is checked like any other, and verified).
+namespace {
+
+// The operations of a solution path replayed through the model from the path's start.
+//
+// PDST takes two states within float epsilon of each other for one
+// (findDurationAndAncestor), so its path may join motions at states a few nm apart
+// that the operations from the start do not reproduce; a regrasp then lands from one
+// and fails from the other by rounding, or a later operation of the segment does (the
+// search made them all from the path's state). Where the path's own state at a
+// segment's start differs from the replayed one but is within kJoin of it, the replay
+// goes on from the path's state (the result is checked like any other, and verified).
+class PathReplay {
+ public:
   struct Op {
     Control control;
-    std::optional<State> anchor;
+    std::optional<State> anchor;  ///< the path's own state where its segment starts
   };
-  constexpr double kJoin = 1e-7;
-  const auto near = [&](const State& a, const State& b) {
-    return a.grasp == b.grasp && a.pivot == b.pivot && std::abs(a.theta - b.theta) <= kJoin &&
-           std::abs(a.x - b.x) <= kJoin && std::abs(a.u - b.u) <= kJoin;
-  };
-  const auto same = [](const State& a, const State& b) {
-    return a.grasp == b.grasp && a.pivot == b.pivot && a.theta == b.theta && a.x == b.x && a.u == b.u;
-  };
-  std::vector<Op> ops;
-  for (std::size_t i = 0; i < path.getControlCount(); ++i) {
-    const long steps = std::lround(path.getControlDuration(i) / step);
-    for (long k = 0; k < steps; ++k) {
-      ops.push_back(Op{ModelControl(path.getControl(i)), std::nullopt});
-      if (k == 0) ops.back().anchor = ModelState(path.getState(i));
+
+  PathReplay(const Model& model, const oc::PathControl& path, double step) : model_(model) {
+    for (std::size_t i = 0; i < path.getControlCount(); ++i) {
+      const long steps = std::lround(path.getControlDuration(i) / step);
+      for (long k = 0; k < steps; ++k) {
+        ops.push_back(Op{ModelControl(path.getControl(i)), std::nullopt});
+        if (k == 0) ops.back().anchor = ModelState(path.getState(i));
+      }
     }
+    start_ = ModelState(path.getState(0));
   }
-  const State start = ModelState(path.getState(0));
-  // Replays operations from the start; true when every state is valid. `end`, when
-  // given, gets the last state.
-  auto replay_to = [&](const std::vector<Op>& list, hybrid::Trace* trace, State* end) {
-    State s = start;
+
+  std::vector<Op> ops;
+
+  // Replays `list` from the start; true when every state is valid. `end`, when given,
+  // gets the last state; `trace`, when given, the recording.
+  bool ReplayTo(const std::vector<Op>& list, hybrid::Trace* trace, State* end) const {
+    State s = start_;
     // A grasped start (an antipodal grasp offered to the search) begins with its approach.
-    if (start.grasp != hybrid::kNoGrasp && !model.RecordApproach(start, trace)) return false;
+    if (start_.grasp != hybrid::kNoGrasp && !model_.RecordApproach(start_, trace)) return false;
     for (const Op& op : list) {
       // Tried without the trace first, so that a failed attempt records nothing.
-      const bool rejoin = op.anchor && !same(s, *op.anchor) && near(s, *op.anchor);
-      const State next = model.Apply(rejoin ? *op.anchor : s, op.control);
-      if (!model.IsValid(next)) return false;
-      if (trace) model.Apply(rejoin ? *op.anchor : s, op.control, trace);
+      const bool rejoin = op.anchor && !Same(s, *op.anchor) && Near(s, *op.anchor);
+      const State next = model_.Apply(rejoin ? *op.anchor : s, op.control);
+      if (!model_.IsValid(next)) return false;
+      if (trace) model_.Apply(rejoin ? *op.anchor : s, op.control, trace);
       s = next;
     }
     if (end) *end = s;
     return true;
-  };
-  auto replay = [&](const std::vector<Op>& list, hybrid::Trace* trace) {
+  }
+
+  // Replays `list` to a lifted state.
+  bool Replays(const std::vector<Op>& list, hybrid::Trace* trace = nullptr) const {
     State end;
-    return replay_to(list, trace, &end) && model.IsLifted(end);
-  };
-  if (!replay(ops, nullptr)) throw InternalError("the OMPL search's path does not replay in the model");
-  const int found = static_cast<int>(ops.size());
-  if (simplify) {
-    // Greedy, deterministic: drop runs of operations the rest of the plan does not
-    // need, longer runs first (a tip and the tip back are only dropped together),
-    // until no run can go.
+    return ReplayTo(list, trace, &end) && model_.IsLifted(end);
+  }
+
+  // Greedy, deterministic: drops runs of operations the rest of the plan does not
+  // need, longer runs first (a tip and the tip back are only dropped together), until
+  // no run can go.
+  void Simplify() {
     constexpr std::size_t kLongestRun = 6;
     for (bool changed = true; changed;) {
       changed = false;
@@ -459,7 +459,7 @@ void HybridSetup::ToPlan(const oc::PathControl& path, bool simplify, Plan* plan,
         for (std::size_t i = 0; i + run <= ops.size();) {
           std::vector<Op> shorter = ops;
           shorter.erase(shorter.begin() + static_cast<long>(i), shorter.begin() + static_cast<long>(i + run));
-          if (replay(shorter, nullptr)) {
+          if (Replays(shorter)) {
             ops = std::move(shorter);
             changed = true;
           } else {
@@ -469,38 +469,64 @@ void HybridSetup::ToPlan(const oc::PathControl& path, bool simplify, Plan* plan,
       }
     }
   }
+
   // A lift near the edge of the finger's friction cone holds only with the last bit of
   // friction, and the search takes the first lift it meets (in the replay such lifts
   // slip out: docs/simulation.md). Where the path lifts outside half the cone, it tips
   // on first, up to three tips in either direction (the last tip's first), to where a
   // lift within half the cone holds, as the analytic planner's first pass does: a tip
   // ends where such a lift first becomes possible.
-  const double half_cone = 0.5 * model.options().lift_cone_fraction;
-  State before_lift;
-  std::vector<Op> head(ops.begin(), ops.empty() ? ops.end() : ops.end() - 1);
-  if (!ops.empty() && ops.back().control.action == Action::kLift && replay_to(head, nullptr, &before_lift) &&
-      !model.LiftHolds(before_lift, half_cone)) {
+  void DeepenLift() {
+    const double half_cone = 0.5 * model_.options().lift_cone_fraction;
+    State before_lift;
+    const std::vector<Op> head(ops.begin(), ops.empty() ? ops.end() : ops.end() - 1);
+    if (ops.empty() || ops.back().control.action != Action::kLift || !ReplayTo(head, nullptr, &before_lift) ||
+        model_.LiftHolds(before_lift, half_cone)) {
+      return;
+    }
     double last_tip = 1.0;
     for (const Op& op : head) {
       if (op.control.action == Action::kTip) last_tip = op.control.a > 0 ? 1.0 : -1.0;
     }
-    bool deepened = false;
-    for (int tips = 1; tips <= 3 && !deepened; ++tips) {
+    for (int tips = 1; tips <= 3; ++tips) {
       for (const double dir : {last_tip, -last_tip}) {
         std::vector<Op> deeper = head;
         deeper.insert(deeper.end(), static_cast<std::size_t>(tips), Op{Control{Action::kTip, dir, 0.0}, std::nullopt});
         State end;
-        if (!replay_to(deeper, nullptr, &end) || !model.LiftHolds(end, half_cone)) continue;
+        if (!ReplayTo(deeper, nullptr, &end) || !model_.LiftHolds(end, half_cone)) continue;
         deeper.push_back(ops.back());
-        if (!replay(deeper, nullptr)) continue;
+        if (!Replays(deeper)) continue;
         ops = std::move(deeper);
-        deepened = true;
-        break;
+        return;
       }
     }
   }
+
+ private:
+  static constexpr double kJoin = 1e-7;
+  static bool Near(const State& a, const State& b) {
+    return a.grasp == b.grasp && a.pivot == b.pivot && std::abs(a.theta - b.theta) <= kJoin &&
+           std::abs(a.x - b.x) <= kJoin && std::abs(a.u - b.u) <= kJoin;
+  }
+  static bool Same(const State& a, const State& b) {
+    return a.grasp == b.grasp && a.pivot == b.pivot && a.theta == b.theta && a.x == b.x && a.u == b.u;
+  }
+
+  const Model& model_;
+  State start_;
+};
+
+}  // namespace
+
+void HybridSetup::ToPlan(const oc::PathControl& path, bool simplify, Plan* plan, OmplPlanInfo* info) const {
+  const Model& model = *model_;
+  PathReplay replay(model, path, setup_->getSpaceInformation()->getPropagationStepSize());
+  if (!replay.Replays(replay.ops)) throw InternalError("the OMPL search's path does not replay in the model");
+  const int found = static_cast<int>(replay.ops.size());
+  if (simplify) replay.Simplify();
+  replay.DeepenLift();
   hybrid::Trace trace;
-  replay(ops, &trace);
+  replay.Replays(replay.ops, &trace);
   const PlanningProblem& p = model.problem();
   const quasistatic::FinishResult finished =
       quasistatic::FinishPlan(p, CollisionWorld(p.scene), std::move(trace.steps), std::move(trace.waypoints), plan);
@@ -512,7 +538,7 @@ void HybridSetup::ToPlan(const oc::PathControl& path, bool simplify, Plan* plan,
     throw InternalError("the OMPL plan collides: " + finished.message);
   }
   if (info) {
-    info->operations = static_cast<int>(ops.size());
+    info->operations = static_cast<int>(replay.ops.size());
     info->operations_found = found;
     info->regrasps = trace.regrasps;
     info->min_margin = trace.min_margin;

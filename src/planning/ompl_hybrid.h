@@ -11,7 +11,7 @@
 #include <ompl/control/PathControl.h>
 #include <ompl/control/SimpleSetup.h>
 
-#include "tippick/planning/hybrid_model.h"
+#include "planning/hybrid_model.h"
 #include "tippick/planning/ompl_planner.h"
 
 namespace tippick::omplx {

@@ -4,7 +4,7 @@
 // segment intersections, rotations about the pivot), or by a second route (the
 // equilibrium module on hand-built contacts, the plan verifier), never copied from
 // the model's output.
-#include "tippick/planning/hybrid_model.h"
+#include "planning/hybrid_model.h"
 
 #include <algorithm>
 #include <array>

@@ -1,3 +1,4 @@
+#include "planning/hybrid_model.h"
 #include "tippick/planning/ompl_planner.h"
 
 #include <algorithm>
@@ -123,7 +124,7 @@ TEST_CASE("OMPL: where a lift within half the friction cone is a few tips away, 
 TEST_CASE("OMPL: while the box tips, the finger it does not need stands off its face", "[ompl]") {
   // A 50 x 80 mm box, delta 52 mm: two fingers on a chord of its parallel sides.
   const PlanningProblem problem = MakeProblem(MakeObject("box", {{0, 0}, {0.05, 0}, {0.05, 0.08}, {0, 0.08}}, 0.1), 0.052);
-  const hybrid::ModelOptions model;
+  const HybridModelOptions model;
   for (const std::string& name : OmplPlannerNames()) {
     INFO(name);
     const Plan plan = PlanOmpl(problem, Options(name, 1));

@@ -34,7 +34,7 @@ void RequireSuccess(const SimulationResult& r) {
 // A verified plan of a bundled object by an OMPL planner, with the hybrid model's
 // options `model`.
 Plan OmplPlan(const std::string& planner, const std::string& object, double delta, const std::string& surface,
-              Task task = Task::kPick, const hybrid::ModelOptions& model = {}, std::uint64_t seed = 1) {
+              Task task = Task::kPick, const HybridModelOptions& model = {}, std::uint64_t seed = 1) {
   OmplPlannerOptions options;
   options.planner = planner;
   options.seed = seed;
@@ -47,8 +47,8 @@ Plan OmplPlan(const std::string& planner, const std::string& object, double delt
 
 // The hybrid model without the swings' corner clearance: searches whose plans some
 // tests below take apart (their swings pass nearer the corners than the default).
-hybrid::ModelOptions NoCornerClearance() {
-  hybrid::ModelOptions model;
+HybridModelOptions NoCornerClearance() {
+  HybridModelOptions model;
   model.swing_clearance = 0.0;
   return model;
 }
@@ -367,7 +367,7 @@ TEST_CASE("a regrasp swing keeps clear of the object's corners: one that grazes 
   CHECK_FALSE(caught.success);
   CHECK(caught.reason == FailureReason::kSlidAtPivot);
   const Plan clear = OmplPlan("KPIECE1", "beverage_container_50ml", 0.059, "mdf", Task::kPlace);
-  CHECK(NearestCornerPass(clear, 0.0015) >= hybrid::ModelOptions{}.swing_clearance - 1e-9);
+  CHECK(NearestCornerPass(clear, 0.0015) >= HybridModelOptions{}.swing_clearance - 1e-9);
   RequireSuccess(SimulatePlan(clear));
 }
 

@@ -6,11 +6,36 @@
 #include <string>
 #include <vector>
 
-#include "tippick/planning/hybrid_model.h"
 #include "tippick/planning/plan.h"
 #include "tippick/planning/problem.h"
 
 namespace tippick {
+
+/// Settings of the hybrid model the OMPL search moves in (docs/planner.md, "The OMPL
+/// hybrid search").
+struct HybridModelOptions {
+  double max_tip = 0.35;          ///< rad, the largest tip of one operation (~20 degrees)
+  double max_rotation = 0.017453292519943295;  ///< per recorded waypoint, rad (1 degree)
+  double max_travel = 0.002;      ///< per recorded waypoint, m
+  /// Lowest vertex height after the lift, m, also with the object turned in the hold
+  /// (LiftRise, as the analytic planner's).
+  double lift_height = 0.020;
+  /// The finger under the object at the lift: its normal within this fraction of
+  /// its friction cone's half-angle from the vertical (1: anywhere in the cone, as
+  /// the analytic planner's second pass; tips also stop at half of it).
+  double lift_cone_fraction = 1.0;
+  /// While tipping, the finger the object does not need stands this far off its face,
+  /// m, in the recorded plan (as AnalyticPlannerOptions::tip_clearance; 0 keeps both
+  /// on the object). The ground and one finger still certify every tip increment;
+  /// the increments also keep where the idle finger would stand within max_travel,
+  /// so the tips' increments, and with them the searches, depend on it.
+  double tip_clearance = 0.0002;
+  /// A regrasp's swing keeps the moving finger at least this far from every corner
+  /// (vertex) of the object it passes, m; corners this near where the swing leaves or
+  /// lands are exempt. A swing that grazes a corner catches it with any error of the
+  /// arm (docs/planner.md). 0: no such limit.
+  double swing_clearance = 0.001;
+};
 
 /// Settings of an OMPL search.
 struct OmplPlannerOptions {
@@ -18,7 +43,7 @@ struct OmplPlannerOptions {
   double time_limit = 10.0;     ///< s; the search stops at its first solution or here
   std::uint64_t seed = 1;       ///< every random choice of the search derives from it
   bool simplify = true;         ///< drop operations the plan does not need (deterministic)
-  hybrid::ModelOptions model;
+  HybridModelOptions model;
 };
 
 /// What the search did, for reports and benchmarks.

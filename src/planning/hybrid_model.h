@@ -4,13 +4,15 @@
 /// by its arc length on the boundary and finger 2 by its grasp mode; the motions are
 /// the atomic operations (approach, tip about the pivot, regrasp about either
 /// finger, lift), each executed quasistatically and certified at every increment.
-/// No OMPL type appears here, so the model is tested on its own.
+/// No OMPL type appears here, so the model is tested on its own. Private to
+/// src/planning.
 
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "tippick/planning/ompl_planner.h"
 #include "tippick/planning/plan.h"
 #include "tippick/planning/problem.h"
 
@@ -49,30 +51,9 @@ struct Control {
   double b = 0.0;
 };
 
-/// Settings of the model.
-struct ModelOptions {
-  double max_tip = 0.35;          ///< rad, the largest tip of one operation (~20 degrees)
-  double max_rotation = 0.017453292519943295;  ///< per recorded waypoint, rad (1 degree)
-  double max_travel = 0.002;      ///< per recorded waypoint, m
-  /// Lowest vertex height after the lift, m, also with the object turned in the hold
-  /// (LiftRise, as the analytic planner's).
-  double lift_height = 0.020;
-  /// The finger under the object at the lift: its normal within this fraction of
-  /// its friction cone's half-angle from the vertical (1: anywhere in the cone, as
-  /// the analytic planner's second pass; tips also stop at half of it).
-  double lift_cone_fraction = 1.0;
-  /// While tipping, the finger the object does not need stands this far off its face,
-  /// m, in the recorded plan (as AnalyticPlannerOptions::tip_clearance; 0 keeps both
-  /// on the object). The ground and one finger still certify every tip increment;
-  /// the increments also keep where the idle finger would stand within max_travel,
-  /// so the tips' increments, and with them the searches, depend on it.
-  double tip_clearance = 0.0002;
-  /// A regrasp's swing keeps the moving finger at least this far from every corner
-  /// (vertex) of the object it passes, m; corners this near where the swing leaves or
-  /// lands are exempt. A swing that grazes a corner catches it with any error of the
-  /// arm (docs/planner.md). 0: no such limit.
-  double swing_clearance = 0.001;
-};
+/// Settings of the model (public as OmplPlannerOptions::model).
+using ModelOptions = HybridModelOptions;
+
 
 /// Dense, certified record of operations, in the plan file's terms.
 struct Trace {

@@ -1,0 +1,173 @@
+// The hybrid model's recording: waypoints, and the idle finger standing off while tipping.
+
+#include "planning/hybrid_impl.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "planning/grasp_geometry.h"
+#include "planning/quasistatic.h"
+#include "planning/standoff.h"
+#include "planning/timing.h"
+#include "tippick/mechanics/antipodal.h"
+#include "tippick/mechanics/equilibrium.h"
+
+namespace tippick::hybrid {
+
+using namespace quasistatic;  // NOLINT: the shared tolerances and angle helpers
+
+void Model::Impl::AddStep(Trace* trace, const PlanStep& step) const {
+  if (trace) trace->steps.push_back(step);
+}
+
+void Model::Impl::Record(Trace* trace, const Vec3& pose, const Fingers& f, const Vec2& f1_W, const Vec2& f2_W, Phase phase,
+            double margin) const {
+  if (!trace) return;
+  Waypoint w;
+  w.step = static_cast<int>(trace->steps.size()) - 1;
+  w.object_pose = pose;
+  w.fingers = {f1_W, f2_W};
+  if (phase != Phase::kLifted) {
+    for (const Contact& c : GroundContacts(VerticesW(pose))) {
+      w.contacts.push_back(PlanContact{Body::kGround, c.p_W, c.n_W, c.mu});
+    }
+  }
+  if (phase != Phase::kOnlyFinger2 && phase != Phase::kResting) {
+    const Contact c = FingerContact(f.f1, pose, problem.mu_finger);
+    w.contacts.push_back(PlanContact{Body::kFinger1, f1_W, c.n_W, c.mu});
+  }
+  if (phase != Phase::kOnlyFinger1 && phase != Phase::kResting) {
+    const Contact c = FingerContact(f.f2, pose, problem.mu_finger);
+    w.contacts.push_back(PlanContact{Body::kFinger2, f2_W, c.n_W, c.mu});
+  }
+  if (!trace->waypoints.empty()) w.t = trace->waypoints.back().t + NominalDuration(trace->waypoints.back(), w);
+  trace->min_margin = std::min(trace->min_margin, margin);
+  trace->waypoints.push_back(w);
+}
+
+void Model::Impl::RecordAt(Trace* trace, const State& s, const Fingers& f, Phase phase, double margin) const {
+  if (!trace) return;
+  const Vec3 pose = Pose(s);
+  Record(trace, pose, f, ToWorld(pose, f.f1.p_B), ToWorld(pose, f.f2.p_B), phase, margin);
+}
+
+double Model::Impl::HolderMargin(const Fingers& f, int i, const Vec3& pose) const {
+  const BoundaryPoint& b = i == 0 ? f.f1 : f.f2;
+  if (!AboveGround(ToWorld(pose, b.p_B))) return -INFINITY;
+  return WithOneFinger(GroundContacts(VerticesW(pose)), b, pose);
+}
+
+bool Model::Impl::StandoffClear(const State& s, const Vec3& pose, const Fingers& f, int holder, double turn) const {
+  std::array<Vec2, 2> w{ToWorld(pose, f.f1.p_B), ToWorld(pose, f.f2.p_B)};
+  const std::size_t idle = holder == 0 ? 1 : 0;
+  w[idle] = IdleAt(w[static_cast<std::size_t>(holder)], w[idle], turn);
+  if (!AboveGround(w[idle])) return false;
+  if (arm && !ArmTakes(Base(s), w[0], w[1])) return false;
+  return !Collides(pose, w[0], w[1], false);
+}
+
+void Model::Impl::RecordTip(Trace* trace, const Vec3& pose, const Fingers& f, double margin) const {
+  const Vec2 f1_W = ToWorld(pose, f.f1.p_B), f2_W = ToWorld(pose, f.f2.p_B);
+  if (trace->holder < 0 || trace->turn == 0.0) {
+    Record(trace, pose, f, f1_W, f2_W, Phase::kBoth, margin);
+  } else if (trace->holder == 0) {
+    Record(trace, pose, f, f1_W, IdleAt(f1_W, f2_W, trace->turn), Phase::kOnlyFinger1, margin);
+  } else {
+    Record(trace, pose, f, IdleAt(f2_W, f1_W, trace->turn), f2_W, Phase::kOnlyFinger2, margin);
+  }
+}
+
+int Model::Impl::TurnSteps(double from, double to) const {
+  return static_cast<int>(std::ceil(std::abs(to - from) * problem.gripper.delta / options.max_travel));
+}
+
+void Model::Impl::TurnIdle(Trace* trace, const Vec3& pose, const Fingers& f, double to) const {
+  const double from = trace->turn, margin = HolderMargin(f, trace->holder, pose);
+  const int steps = TurnSteps(from, to);
+  for (int k = 1; k <= steps; ++k) {
+    trace->turn = k == steps ? to : from + (to - from) * k / steps;
+    RecordTip(trace, pose, f, margin);
+  }
+  trace->turn = to;
+}
+
+Model::Impl::StandoffTurns Model::Impl::StandoffTurnsOf(const Fingers& f) const {
+  StandoffTurns turns;
+  if (!(options.tip_clearance > 0)) return turns;
+  for (int holder = 0; holder < 2; ++holder) {
+    const BoundaryPoint& h = holder == 0 ? f.f1 : f.f2;
+    const BoundaryPoint& idle = holder == 0 ? f.f2 : f.f1;
+    turns[static_cast<std::size_t>(holder)] =
+        IdleTurn(poly, Vec3::Zero(), h.p_B, idle.p_B, idle.edge, problem.gripper.delta,
+                 options.tip_clearance, -INFINITY);
+  }
+  return turns;
+}
+
+void Model::Impl::StandOff(Trace* trace, const State& s, const State& next, const Fingers& f, const StandoffTurns& turns) const {
+  if (!(options.tip_clearance > 0) || trace->holder >= 0) return;
+  const Vec3 pose = Pose(s), next_pose = Pose(next);
+  const double m0 = std::min(HolderMargin(f, 0, pose), HolderMargin(f, 0, next_pose));
+  const double m1 = std::min(HolderMargin(f, 1, pose), HolderMargin(f, 1, next_pose));
+  if (!(std::max(m0, m1) >= -kMarginTol)) return;
+  const int holder = m1 > m0 ? 1 : 0;
+  const std::optional<double>& turn = turns[static_cast<std::size_t>(holder)];
+  if (!turn) return;
+  const int steps = TurnSteps(0.0, *turn);
+  for (int k = 1; k <= steps; ++k) {
+    if (!StandoffClear(s, pose, f, holder, *turn * k / steps)) return;
+  }
+  if (!StandoffClear(next, next_pose, f, holder, *turn)) return;
+  trace->holder = holder;
+  trace->turn = 0.0;
+  TurnIdle(trace, pose, f, *turn);
+}
+
+void Model::Impl::StandBack(Trace* trace, const Vec3& pose, const Fingers& f) const {
+  if (trace->holder < 0) return;
+  TurnIdle(trace, pose, f, 0.0);
+  trace->holder = -1;
+}
+
+State Model::Impl::HandOver(Trace* trace, const State& cur, double turn, const Fingers& f) const {
+  const int before = trace->holder;
+  const int after = 1 - before;
+  const auto at = [&](double t) {
+    State s = cur;
+    s.theta = cur.theta + t;
+    return s;
+  };
+  if (HolderMargin(f, after, Pose(cur)) < -kMarginTol) {
+    const auto old_holds = [&](double t) {
+      return HolderMargin(f, before, Pose(at(t))) > 0 && StandoffClear(at(t), Pose(at(t)), f, before, trace->turn);
+    };
+    const auto new_holds = [&](double t) { return HolderMargin(f, after, Pose(at(t))) > 0; };
+    // Bands [0, old_lo] and [new_hi, turn] (as fractions of the turn).
+    double old_lo = 0.0, old_hi = 1.0, new_lo = 0.0, new_hi = 1.0;
+    for (int it = 0; it < 50; ++it) {
+      const double a = 0.5 * (old_lo + old_hi), b = 0.5 * (new_lo + new_hi);
+      (old_holds(a * turn) ? old_lo : old_hi) = a;
+      (new_holds(b * turn) ? new_hi : new_lo) = b;
+    }
+    const double mid = 0.5 * (old_lo + new_hi);
+    const double off = std::min(old_lo, mid) * turn, on = std::max(new_hi, mid) * turn;
+    if (std::abs(off) > 1e-9 && std::abs(on - off) < 1e-6 && old_holds(off) && new_holds(on)) {
+      const State switch_off = at(off), switch_on = at(on);
+      RecordTip(trace, Pose(switch_off), f, HolderMargin(f, before, Pose(switch_off)));
+      StandBack(trace, Pose(switch_off), f);
+      if (on != off) RecordTip(trace, Pose(switch_on), f, HolderMargin(f, after, Pose(switch_on)));
+      return switch_on;
+    }
+  }
+  StandBack(trace, Pose(cur), f);
+  return cur;
+}
+
+bool Model::Impl::StandoffHolds(const Trace& trace, const State& next, const Fingers& f) const {
+  if (trace.holder < 0) return true;
+  const Vec3 pose = Pose(next);
+  return HolderMargin(f, trace.holder, pose) >= -kMarginTol &&
+         StandoffClear(next, pose, f, trace.holder, trace.turn);
+}
+
+}  // namespace tippick::hybrid
