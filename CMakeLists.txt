@@ -58,6 +58,7 @@ add_library(tippick SHARED
   src/planning/plan.cc
   src/planning/robustness.cc
   src/planning/grasp_geometry.cc
+  src/planning/certify.cc
   src/planning/start_edges.cc
   src/planning/finish.cc
   src/planning/standoff.cc
@@ -186,6 +187,7 @@ if(TIPPICK_BUILD_TESTS)
     tests/planning/hybrid_model_test.cc
     tests/planning/ompl_planner_test.cc
     tests/planning/timing_test.cc
+    tests/planning/quasistatic_test.cc
     tests/io/scene_file_test.cc
     tests/io/svg_render_test.cc
     tests/simulation/calibration_test.cc

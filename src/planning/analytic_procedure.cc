@@ -28,6 +28,7 @@
 #include <cstring>
 #include <utility>
 
+#include "planning/certify.h"
 #include "planning/grasp_geometry.h"
 #include "planning/number_text.h"
 #include "planning/quasistatic.h"
@@ -165,11 +166,7 @@ class Procedure {
   }
 
   std::vector<Contact> GroundContacts(const Vec3& pose) const {
-    std::vector<Contact> out;
-    for (const Vec2& v : VerticesW(pose)) {
-      if (v.y() <= kOnGround) out.push_back(Contact{v, Vec2(0, 1), s_.mu_ground});
-    }
-    return out;
+    return quasistatic::GroundContacts(VerticesW(pose), s_.mu_ground);
   }
 
   Contact FingerContact(const Finger& f, const Vec3& pose, double mu) const {
@@ -206,12 +203,11 @@ class Procedure {
     return OneFingerMargin(f1, pose, kRegraspFrictionShare) >= -kMarginTol;
   }
 
-  // The equilibrium margin of the ground, its friction scaled by `share`, and finger f
-  // alone, with friction, at `pose`.
+  // The margin of the ground, its friction scaled by `share`, and finger f alone, with
+  // friction, at `pose` (certify.h).
   double OneFingerMargin(const Finger& f, const Vec3& pose, double share = 1.0) {
-    std::vector<Contact> contacts = FrictionScaled(GroundContacts(pose), share);
-    contacts.push_back(FingerContact(f, pose, s_.mu_finger));
-    return CheckEquilibrium(contacts, s_.mass, ToWorld(pose, s_.com_B), s_.gravity).margin;
+    return quasistatic::OneFingerMargin(FrictionScaled(GroundContacts(pose), share), FingerContact(f, pose, s_.mu_finger),
+                                        s_.mass, ToWorld(pose, s_.com_B), s_.gravity);
   }
 
   bool LiftHolds(const Vec3& pose, const Finger& f1, const Finger& f2) {
@@ -337,20 +333,12 @@ class Procedure {
         return StandoffHolds(at(turn)) && HolderMargin(before, at(turn)) > 0;
       };
       const auto new_holds = [&](double turn) { return HolderMargin(after, at(turn)) > 0; };
-      double old_lo = 0.0, old_hi = phi, new_lo = 0.0, new_hi = phi;  // bands [0, old_lo], [new_hi, phi]
-      for (int it = 0; it < 50; ++it) {
-        const double a = 0.5 * (old_lo + old_hi), b = 0.5 * (new_lo + new_hi);
-        (old_holds(a) ? old_lo : old_hi) = a;
-        (new_holds(b) ? new_hi : new_lo) = b;
-      }
-      const double mid = 0.5 * (old_lo + new_hi);
-      const double off = std::min(old_lo, mid), on = std::max(new_hi, mid);
-      if (off > 1e-9 && on - off < 1e-6 && old_holds(off) && new_holds(on)) {
-        pose_ = at(off);
+      if (const std::optional<Handover> h = FindHandover(old_holds, new_holds, phi)) {
+        pose_ = at(h->off);
         Record(Phase::kTip);
         StandBack();
-        if (on > off) {
-          pose_ = at(on);
+        if (h->on > h->off) {
+          pose_ = at(h->on);
           Record(Phase::kTip);
         }
       } else {

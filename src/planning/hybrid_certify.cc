@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planning/certify.h"
 #include "planning/grasp_geometry.h"
 #include "planning/quasistatic.h"
 #include "planning/standoff.h"
@@ -29,20 +30,8 @@ double Model::Impl::Margin(const std::vector<Contact>& contacts, const Vec3& pos
 }
 
 double Model::Impl::WithOneFinger(const std::vector<Contact>& ground, const BoundaryPoint& f, const Vec3& pose) const {
-  const Contact finger = FingerContact(f, pose, problem.mu_finger);
-  if (PushesWithGravity(ground, finger, pose)) return -INFINITY;
-  std::vector<Contact> contacts = ground;
-  contacts.push_back(finger);
-  return Margin(contacts, pose);
-}
-
-bool Model::Impl::PushesWithGravity(const std::vector<Contact>& ground, const Contact& finger, const Vec3& pose) const {
-  constexpr double kBalance = 1e-4;  // m
-  if (ground.size() != 1) return false;
-  const Vec2& pivot = ground[0].p_W;
-  const double lean = ToWorld(pose, com_B).x() - pivot.x();  // gravity turns the object by -sign(lean)
-  const double push = Cross(finger.p_W - pivot, finger.n_W);
-  return std::abs(lean) > kBalance && push * -lean > 0;
+  return OneFingerMargin(ground, FingerContact(f, pose, problem.mu_finger), problem.object.mass, ToWorld(pose, com_B),
+                         problem.gravity);
 }
 
 double Model::Impl::TipMargin(const std::vector<Contact>& ground, const Fingers& f, const Vec3& pose) const {

@@ -141,11 +141,6 @@ struct Model::Impl {
 
   double WithOneFinger(const std::vector<Contact>& ground, const BoundaryPoint& f, const Vec3& pose) const;
 
-  // On one ground vertex, the finger's push turns the object about it the way gravity
-  // does (the CoM more than kBalance off the vertex): the friction the finger can pull
-  // with may balance it on paper, but falling, the object moves off the finger, which
-  // cannot pull it back (docs/planner.md, "Holds the search must not use").
-  bool PushesWithGravity(const std::vector<Contact>& ground, const Contact& finger, const Vec3& pose) const;
 
   double TipMargin(const std::vector<Contact>& ground, const Fingers& f, const Vec3& pose) const;
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planning/certify.h"
 #include "planning/grasp_geometry.h"
 #include "planning/quasistatic.h"
 #include "planning/standoff.h"
@@ -142,20 +143,11 @@ State Model::Impl::HandOver(Trace* trace, const State& cur, double turn, const F
       return HolderMargin(f, before, Pose(at(t))) > 0 && StandoffClear(at(t), Pose(at(t)), f, before, trace->turn);
     };
     const auto new_holds = [&](double t) { return HolderMargin(f, after, Pose(at(t))) > 0; };
-    // Bands [0, old_lo] and [new_hi, turn] (as fractions of the turn).
-    double old_lo = 0.0, old_hi = 1.0, new_lo = 0.0, new_hi = 1.0;
-    for (int it = 0; it < 50; ++it) {
-      const double a = 0.5 * (old_lo + old_hi), b = 0.5 * (new_lo + new_hi);
-      (old_holds(a * turn) ? old_lo : old_hi) = a;
-      (new_holds(b * turn) ? new_hi : new_lo) = b;
-    }
-    const double mid = 0.5 * (old_lo + new_hi);
-    const double off = std::min(old_lo, mid) * turn, on = std::max(new_hi, mid) * turn;
-    if (std::abs(off) > 1e-9 && std::abs(on - off) < 1e-6 && old_holds(off) && new_holds(on)) {
-      const State switch_off = at(off), switch_on = at(on);
+    if (const std::optional<Handover> h = FindHandover(old_holds, new_holds, turn)) {
+      const State switch_off = at(h->off), switch_on = at(h->on);
       RecordTip(trace, Pose(switch_off), f, HolderMargin(f, before, Pose(switch_off)));
       StandBack(trace, Pose(switch_off), f);
-      if (on != off) RecordTip(trace, Pose(switch_on), f, HolderMargin(f, after, Pose(switch_on)));
+      if (h->on != h->off) RecordTip(trace, Pose(switch_on), f, HolderMargin(f, after, Pose(switch_on)));
       return switch_on;
     }
   }
