@@ -59,6 +59,7 @@ add_library(tippick SHARED
   src/planning/robustness.cc
   src/planning/grasp_geometry.cc
   src/planning/certify.cc
+  src/planning/recorder.cc
   src/planning/start_edges.cc
   src/planning/finish.cc
   src/planning/standoff.cc

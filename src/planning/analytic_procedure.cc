@@ -32,6 +32,7 @@
 #include "planning/grasp_geometry.h"
 #include "planning/number_text.h"
 #include "planning/quasistatic.h"
+#include "planning/recorder.h"
 #include "planning/standoff.h"
 #include "planning/timing.h"
 #include "tippick/mechanics/antipodal.h"
@@ -107,7 +108,7 @@ class Procedure {
       // Type I while the CoM is right of the pivot, Type II once it is left (Sec. IV-B):
       // a crossing starts a new tip step even when no regrasp is needed.
       const bool com_right = ToWorld(next, s_.com_B).x() > pivot_W.x();
-      if (!new_tip_step && steps.back().kind == StepKind::kTip && (steps.back().type == TipType::kI) != com_right) {
+      if (!new_tip_step && rec_.steps.back().kind == StepKind::kTip && (rec_.steps.back().type == TipType::kI) != com_right) {
         new_tip_step = true;
       }
       if (new_tip_step) {
@@ -135,8 +136,8 @@ class Procedure {
   /// The gripper body hit the ground while the run recorded (Run then returned that).
   bool Collided() const { return ground_hit_.has_value(); }
 
-  std::vector<PlanStep> steps;
-  std::vector<Waypoint> waypoints;
+  /// The run's steps and waypoints.
+  Recorder& record() { return rec_; }
   int regrasps = 0;
 
  private:
@@ -239,7 +240,7 @@ class Procedure {
     double radius = (pose_.head<2>() - center).norm();
     radius = std::max(radius, (FingerW(f1_, pose_) - center).norm());
     radius = std::max(radius, (FingerW(f2_, pose_) - center).norm());
-    if (IdleStandsOff()) radius = std::max(radius, (IdleAt(holder_, turn_, pose_) - center).norm());
+    if (rec_.IdleStandsOff()) radius = std::max(radius, (IdleAt(rec_.holder, rec_.turn, pose_) - center).norm());
     double phi = s_.options.max_rotation;
     if (radius > 0) phi = std::min(phi, s_.options.max_travel / radius);
     return phi;
@@ -320,7 +321,7 @@ class Procedure {
     // the object still; where the bands only meet (a box: both margins are 0 at
     // the balance), the object turns across the meeting point with both fingers on
     // it: by at most 1 urad, in the Table I plans by 1e-16 rad.
-    const int before = holder_;
+    const int before = rec_.holder;
     const Vec3 start = pose_;  // `next` is the rotation by phi from here
     int after = -1;
     if (before >= 0 && HolderMargin(1 - before, start) < -kMarginTol) {
@@ -354,10 +355,10 @@ class Procedure {
   void Swing(const Landing& landing) {
     // Finger 2 standing off about finger 1 is already on its way out: the swing goes
     // on from there. Otherwise both fingers touch first.
-    const double done = holder_ == 0 && turn_ * landing.swing > 0 ? turn_ : 0.0;
+    const double done = rec_.holder == 0 && rec_.turn * landing.swing > 0 ? rec_.turn : 0.0;
     if (done == 0.0) StandBack();
-    holder_ = -1;
-    turn_ = 0.0;
+    rec_.holder = -1;
+    rec_.turn = 0.0;
     const Vec2 c = f1_.p_B;
     const double start = Angle(f2_.p_B - c) + done;
     const double swing = landing.swing - done;
@@ -418,7 +419,7 @@ class Procedure {
     return true;
   }
 
-  void AddStep(const PlanStep& step) { steps.push_back(step); }
+  void AddStep(const PlanStep& step) { rec_.AddStep(step); }
 
   // --- the idle finger standing off while tipping (AnalyticPlannerOptions::tip_clearance)
 
@@ -430,8 +431,6 @@ class Procedure {
     return FingerBelowClearance(f, pose) ? -INFINITY : OneFingerMargin(f, pose);
   }
 
-  // The gripper is turned about a holding finger: the other, idle, stands off its face.
-  bool IdleStandsOff() const { return holder_ >= 0 && turn_ != 0.0; }
 
   // Where the idle finger stands at `pose` with the gripper turned by `turn` about the
   // holding finger.
@@ -447,88 +446,70 @@ class Procedure {
                                  s_.options.tip_clearance, s_.finger_radius);
   }
 
-  // Turns the gripper about the holder from turn_ to `to` with the object still,
+  // Turns the gripper about the holder from rec_.turn to `to` with the object still,
   // recording waypoints at most max_travel of finger travel apart.
-  void TurnIdle(double to) {
-    const double from = turn_;
-    const int n = static_cast<int>(std::ceil(std::abs(to - from) * s_.delta / s_.options.max_travel));
-    for (int k = 1; k <= n; ++k) {
-      turn_ = k == n ? to : from + (to - from) * k / n;
-      Record(Phase::kTip);
-    }
-    turn_ = to;
-  }
+  void TurnIdle(double to) { rec_.TurnIdle(to, s_.delta, s_.options.max_travel, [&] { Record(Phase::kTip); }); }
 
   // After a tip waypoint: with both fingers on the object, the finger the object needs
   // least (the other holds it with the larger margin) stands off.
   // With `holder` >= 0, only that finger may hold.
   void StandOff(int holder = -1) {
-    if (!StandsOff() || holder_ >= 0) return;
+    if (!StandsOff() || rec_.holder >= 0) return;
     const double m0 = holder == 1 ? -INFINITY : HolderMargin(0, pose_);
     const double m1 = holder == 0 ? -INFINITY : HolderMargin(1, pose_);
     if (!(std::max(m0, m1) >= -kMarginTol)) return;
     holder = m1 > m0 ? 1 : 0;
     if (const std::optional<double> turn = IdleTurn(holder, pose_)) {
-      holder_ = holder;
+      rec_.holder = holder;
       TurnIdle(*turn);
     }
   }
 
   // Both fingers back on the object, at the current pose.
   void StandBack() {
-    if (holder_ < 0) return;
+    if (rec_.holder < 0) return;
     TurnIdle(0.0);
-    holder_ = -1;
+    rec_.holder = -1;
   }
 
   // The standoff can go on to `next`: the holder still holds there alone and the idle
   // finger stays clear of the ground.
   bool StandoffHolds(const Vec3& next) {
-    if (holder_ < 0) return true;
-    return HolderMargin(holder_, next) >= -kMarginTol && IdleAt(holder_, turn_, next).y() >= s_.finger_radius;
+    if (rec_.holder < 0) return true;
+    return HolderMargin(rec_.holder, next) >= -kMarginTol && IdleAt(rec_.holder, rec_.turn, next).y() >= s_.finger_radius;
   }
 
   void Record(Phase phase) {
-    Waypoint w;
-    w.step = static_cast<int>(steps.size()) - 1;
-    w.object_pose = pose_;
-    w.fingers = {FingerW(f1_, pose_), FingerW(f2_, pose_)};
-    bool touching[2] = {phase != Phase::kReleased,
-                        phase == Phase::kApproach || phase == Phase::kTip || phase == Phase::kSwingEnd ||
-                            phase == Phase::kLift};
-    if (phase == Phase::kTip && IdleStandsOff()) {
-      w.fingers[static_cast<std::size_t>(1 - holder_)] = IdleAt(holder_, turn_, pose_);
-      touching[1 - holder_] = false;
+    std::array<Vec2, 2> fingers{FingerW(f1_, pose_), FingerW(f2_, pose_)};
+    std::array<bool, 2> touching{phase != Phase::kReleased, phase == Phase::kApproach || phase == Phase::kTip ||
+                                                                phase == Phase::kSwingEnd || phase == Phase::kLift};
+    if (phase == Phase::kTip && rec_.IdleStandsOff()) {
+      fingers = StandingOff(fingers, rec_.holder, rec_.turn);
+      touching[static_cast<std::size_t>(1 - rec_.holder)] = false;
     }
-    // Fail fast on a bare table: a gripper body in the ground dooms the run (every
-    // plan is checked again in the real world when it is finished; with obstacles
-    // only then, so that a reason names the obstacle in the way first).
-    if (!ground_hit_ && !s_.obstacles) {
-      // In the real world: with the CoM on the finger line the bar goes to the left of
-      // finger 1 -> finger 2, which a mirror would flip.
-      std::array<Vec2, 2> fingers = w.fingers;
-      Vec2 com = ToWorld(pose_, s_.com_B);
-      if (s_.mirrored) {
-        for (Vec2& f : fingers) f.x() = -f.x();
-        com.x() = -com.x();
-      }
-      if (BareGround().GripperBodyCollides(fingers, com, s_.finger_radius, s_.gripper_body)) {
-        ground_hit_ = "the gripper body hits the ground at " + Num(pose_.z() * 180 / kPi) + " deg";
-      }
+    CheckGroundHit(fingers);
+    const std::array<std::optional<Vec2>, 2> normals{
+        touching[0] ? std::optional<Vec2>(NormalW(f1_, pose_)) : std::nullopt,
+        touching[1] ? std::optional<Vec2>(NormalW(f2_, pose_)) : std::nullopt};
+    rec_.Record(pose_, fingers, normals, phase != Phase::kLift ? GroundContacts(pose_) : std::vector<Contact>{},
+                s_.mu_finger);
+  }
+
+  // Fail fast on a bare table: a gripper body in the ground dooms the run (every plan
+  // is checked again in the real world when it is finished; with obstacles only then,
+  // so that a reason names the obstacle in the way first).
+  void CheckGroundHit(std::array<Vec2, 2> fingers) {
+    if (ground_hit_ || s_.obstacles) return;
+    // In the real world: with the CoM on the finger line the bar goes to the left of
+    // finger 1 -> finger 2, which a mirror would flip.
+    Vec2 com = ToWorld(pose_, s_.com_B);
+    if (s_.mirrored) {
+      for (Vec2& f : fingers) f.x() = -f.x();
+      com.x() = -com.x();
     }
-    if (phase != Phase::kLift) {
-      for (const Contact& c : GroundContacts(pose_)) {
-        w.contacts.push_back(PlanContact{Body::kGround, c.p_W, c.n_W, c.mu});
-      }
+    if (BareGround().GripperBodyCollides(fingers, com, s_.finger_radius, s_.gripper_body)) {
+      ground_hit_ = "the gripper body hits the ground at " + Num(pose_.z() * 180 / kPi) + " deg";
     }
-    if (touching[0]) {
-      w.contacts.push_back(PlanContact{Body::kFinger1, w.fingers[0], NormalW(f1_, pose_), s_.mu_finger});
-    }
-    if (touching[1]) {
-      w.contacts.push_back(PlanContact{Body::kFinger2, w.fingers[1], NormalW(f2_, pose_), s_.mu_finger});
-    }
-    if (!waypoints.empty()) w.t = waypoints.back().t + NominalDuration(waypoints.back(), w);
-    waypoints.push_back(w);
   }
 
   const Setup& s_;
@@ -536,8 +517,7 @@ class Procedure {
   int pivot_;
   Finger f1_, f2_;
   Criteria c_;
-  int holder_ = -1;    // while tipping, the finger holding the object alone (0, 1); -1: both touch
-  double turn_ = 0.0;  // the gripper's turn about holder_ that stands the other finger off, rad
+  Recorder rec_;  // steps, waypoints, and the idle finger's standoff (holder, turn)
   std::optional<std::string> ground_hit_;  // set by Record when the gripper body is in the ground
   // VerticesW's last answer and its pose.
   mutable std::vector<Vec2> vertices_W_;
@@ -555,8 +535,8 @@ ProcedureRun RunProcedure(const Setup& setup, const Vec3& start, int pivot, cons
     out.failure = RunFailure{std::move(*failure), run.Collided()};
     return out;
   }
-  out.steps = std::move(run.steps);
-  out.waypoints = std::move(run.waypoints);
+  out.steps = std::move(run.record().steps);
+  out.waypoints = std::move(run.record().waypoints);
   out.regrasps = run.regrasps;
   return out;
 }

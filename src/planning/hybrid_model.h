@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "planning/recorder.h"
 #include "tippick/planning/ompl_planner.h"
 #include "tippick/planning/plan.h"
 #include "tippick/planning/problem.h"
@@ -54,18 +55,11 @@ struct Control {
 /// Settings of the model (public as OmplPlannerOptions::model).
 using ModelOptions = HybridModelOptions;
 
-
-/// Dense, certified record of operations, in the plan file's terms.
-struct Trace {
-  std::vector<PlanStep> steps;
-  std::vector<Waypoint> waypoints;
+/// Dense, certified record of operations, in the plan file's terms: the shared
+/// recorder (steps, waypoints, the idle finger's standoff) and what the search reports.
+struct Trace : quasistatic::Recorder {
   int regrasps = 0;
   double min_margin = INFINITY;  ///< smallest equilibrium margin (m) of the certifying contact sets
-  /// Where the recording stands: the finger holding the object alone while the other
-  /// stands off (0: finger 1, 1: finger 2), -1 with both on it; and the gripper's turn
-  /// about the holder that stands the other off, rad.
-  int holder = -1;
-  double turn = 0.0;
 };
 
 /// The model of one planning problem. Thread-compatible: const methods may run concurrently.

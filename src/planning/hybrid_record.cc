@@ -8,6 +8,7 @@
 #include "planning/certify.h"
 #include "planning/grasp_geometry.h"
 #include "planning/quasistatic.h"
+#include "planning/recorder.h"
 #include "planning/standoff.h"
 #include "planning/timing.h"
 #include "tippick/mechanics/antipodal.h"
@@ -24,26 +25,14 @@ void Model::Impl::AddStep(Trace* trace, const PlanStep& step) const {
 void Model::Impl::Record(Trace* trace, const Vec3& pose, const Fingers& f, const Vec2& f1_W, const Vec2& f2_W, Phase phase,
             double margin) const {
   if (!trace) return;
-  Waypoint w;
-  w.step = static_cast<int>(trace->steps.size()) - 1;
-  w.object_pose = pose;
-  w.fingers = {f1_W, f2_W};
-  if (phase != Phase::kLifted) {
-    for (const Contact& c : GroundContacts(VerticesW(pose))) {
-      w.contacts.push_back(PlanContact{Body::kGround, c.p_W, c.n_W, c.mu});
-    }
-  }
-  if (phase != Phase::kOnlyFinger2 && phase != Phase::kResting) {
-    const Contact c = FingerContact(f.f1, pose, problem.mu_finger);
-    w.contacts.push_back(PlanContact{Body::kFinger1, f1_W, c.n_W, c.mu});
-  }
-  if (phase != Phase::kOnlyFinger1 && phase != Phase::kResting) {
-    const Contact c = FingerContact(f.f2, pose, problem.mu_finger);
-    w.contacts.push_back(PlanContact{Body::kFinger2, f2_W, c.n_W, c.mu});
-  }
-  if (!trace->waypoints.empty()) w.t = trace->waypoints.back().t + NominalDuration(trace->waypoints.back(), w);
+  const bool on1 = phase != Phase::kOnlyFinger2 && phase != Phase::kResting;
+  const bool on2 = phase != Phase::kOnlyFinger1 && phase != Phase::kResting;
+  const std::array<std::optional<Vec2>, 2> normals{
+      on1 ? std::optional<Vec2>(FingerContact(f.f1, pose, problem.mu_finger).n_W) : std::nullopt,
+      on2 ? std::optional<Vec2>(FingerContact(f.f2, pose, problem.mu_finger).n_W) : std::nullopt};
+  trace->Record(pose, {f1_W, f2_W}, normals,
+                phase != Phase::kLifted ? GroundContacts(VerticesW(pose)) : std::vector<Contact>{}, problem.mu_finger);
   trace->min_margin = std::min(trace->min_margin, margin);
-  trace->waypoints.push_back(w);
 }
 
 void Model::Impl::RecordAt(Trace* trace, const State& s, const Fingers& f, Phase phase, double margin) const {
@@ -68,14 +57,13 @@ bool Model::Impl::StandoffClear(const State& s, const Vec3& pose, const Fingers&
 }
 
 void Model::Impl::RecordTip(Trace* trace, const Vec3& pose, const Fingers& f, double margin) const {
-  const Vec2 f1_W = ToWorld(pose, f.f1.p_B), f2_W = ToWorld(pose, f.f2.p_B);
-  if (trace->holder < 0 || trace->turn == 0.0) {
-    Record(trace, pose, f, f1_W, f2_W, Phase::kBoth, margin);
-  } else if (trace->holder == 0) {
-    Record(trace, pose, f, f1_W, IdleAt(f1_W, f2_W, trace->turn), Phase::kOnlyFinger1, margin);
-  } else {
-    Record(trace, pose, f, IdleAt(f2_W, f1_W, trace->turn), f2_W, Phase::kOnlyFinger2, margin);
+  std::array<Vec2, 2> w{ToWorld(pose, f.f1.p_B), ToWorld(pose, f.f2.p_B)};
+  if (!trace->IdleStandsOff()) {
+    Record(trace, pose, f, w[0], w[1], Phase::kBoth, margin);
+    return;
   }
+  w = StandingOff(w, trace->holder, trace->turn);
+  Record(trace, pose, f, w[0], w[1], trace->holder == 0 ? Phase::kOnlyFinger1 : Phase::kOnlyFinger2, margin);
 }
 
 int Model::Impl::TurnSteps(double from, double to) const {
@@ -83,13 +71,8 @@ int Model::Impl::TurnSteps(double from, double to) const {
 }
 
 void Model::Impl::TurnIdle(Trace* trace, const Vec3& pose, const Fingers& f, double to) const {
-  const double from = trace->turn, margin = HolderMargin(f, trace->holder, pose);
-  const int steps = TurnSteps(from, to);
-  for (int k = 1; k <= steps; ++k) {
-    trace->turn = k == steps ? to : from + (to - from) * k / steps;
-    RecordTip(trace, pose, f, margin);
-  }
-  trace->turn = to;
+  const double margin = HolderMargin(f, trace->holder, pose);
+  trace->TurnIdle(to, problem.gripper.delta, options.max_travel, [&] { RecordTip(trace, pose, f, margin); });
 }
 
 Model::Impl::StandoffTurns Model::Impl::StandoffTurnsOf(const Fingers& f) const {
