@@ -211,26 +211,14 @@ class Procedure {
                                         s_.mass, ToWorld(pose, s_.com_B), s_.gravity);
   }
 
-  bool LiftHolds(const Vec3& pose, const Finger& f1, const Finger& f2) {
-    const double tilt = std::abs(Wrap(Angle(NormalW(f1, pose)) - kPi / 2));
-    if (tilt > c_.lift_tilt + 1e-12) return false;
-    const double mu2 = c_.squeeze_free ? 0.0 : s_.mu_finger;
-    // The hold as held and as the hold's give swings it when the ground lets go
-    // (kHoldOvershoot).
-    const Vec2 grasp = GraspW(f1, f2, pose);
-    const double turn = HoldTurn(grasp, ToWorld(pose, s_.com_B), s_.mass * s_.gravity, s_.hold_stiffness);
-    for (const Vec3& at : {pose, SwungPose(pose, turn)}) {
-      const Contact under = FingerContact(f1, at, s_.mu_finger), other = FingerContact(f2, at, mu2);
-      if (!Holds({under, other}, at)) return false;
-      if (c_.squeeze_free) {
-        for (const Contact& aside : LiftPushesAside(other)) {
-          if (!Holds({under, aside}, at)) return false;
-        }
-      }
-    }
-    // The force bound as planned (GripForceNeeded, robustness.h, prices the plan so).
-    const Contact under = FingerContact(f1, pose, s_.mu_finger), other = FingerContact(f2, pose, mu2);
-    return GripWithin(under, other, s_.mu_finger, s_.mass, ToWorld(pose, s_.com_B), s_.gravity, s_.max_grip_force);
+  // Finger 1 under the object, its normal within the criteria's tilt (certify.h).
+  bool LiftHolds(const Vec3& pose, const Finger& f1, const Finger& f2) const {
+    const HoldModel hold{&s_.polygon,   s_.com_B,         s_.mass,           s_.gravity,
+                         s_.delta,      s_.mu_finger,     s_.hold_stiffness, s_.max_grip_force};
+    const auto face = [&](const Finger& f) {
+      return FaceContact{f.p_B, f.edge, (f.p_B - s_.polygon.vertex(f.edge)).dot(s_.polygon.EdgeDirection(f.edge))};
+    };
+    return LiftHoldMargin(hold, pose, face(f1), face(f2), c_.lift_tilt + 1e-12, c_.squeeze_free, false) >= -kMarginTol;
   }
 
   // Largest rotation about `center` that keeps every moving point within max_travel:

@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "tippick/geometry/polygon.h"
 #include "tippick/mechanics/contact.h"
 #include "tippick/types.h"
 
@@ -42,5 +43,43 @@ struct Handover {
 /// apart, or when the holds do not hold at the switch.
 std::optional<Handover> FindHandover(const std::function<bool(double)>& old_holds,
                                      const std::function<bool(double)>& new_holds, double turn);
+
+/// A finger on the object's face: body point, the face (edge) and how far along the
+/// face from its first vertex it sits, m.
+struct FaceContact {
+  Vec2 p_B = Vec2::Zero();
+  int edge = 0;
+  double along = 0.0;
+};
+
+/// What a lift's hold depends on besides the fingers.
+struct HoldModel {
+  const Polygon* polygon = nullptr;
+  Vec2 com_B = Vec2::Zero();
+  double mass = 0.0, gravity = 0.0;
+  double delta = 0.0;                ///< finger distance, m
+  double mu_finger = 0.0;
+  double hold_stiffness = INFINITY;  ///< N m/rad (GripperSpec::hold_stiffness)
+  double max_grip_force = INFINITY;  ///< N (GripperSpec::max_grip_force)
+};
+
+/// The certifying margin (m) of a lift at `pose` held by `under`, the finger under the
+/// object (friction mu_finger), and `other` (a plain push when squeeze_free, else with
+/// friction too); -infinity when a condition fails. The conditions: the hold's give
+/// (HoldTurn) turns the object about the grasp, sliding each finger along its face by
+/// up to half delta times the turn, which must leave both ContactInset from their
+/// faces' ends; under's normal is within max_tilt (rad) of the vertical as held (and,
+/// with tilt_as_turned, as turned); the gentlest distribution needs at most max_grip_force (GripWithin); and
+/// the fingers hold the object as held and as swung by kHoldOvershoot times the turn
+/// (SwungPose), squeeze-free also with the push kContactPlacement to either side
+/// (LiftPushesAside). The margin is the smaller of the two holds'.
+///
+/// The OMPL search's lifts hold the tilt also as turned: it takes the first lift it
+/// meets, often at the cone's edge. The analytic procedure lifts where finger 1's
+/// normal first reaches its criteria's tilt (half the cone, then the whole), and
+/// holding it as turned too makes it tip on: of the 36 golden analytic plans it
+/// changed 30 and left the bottle brush (51 mm) without a plan (docs/decisions.md).
+double LiftHoldMargin(const HoldModel& model, const Vec3& pose, const FaceContact& under, const FaceContact& other,
+                      double max_tilt, bool squeeze_free, bool tilt_as_turned);
 
 }  // namespace tippick::quasistatic

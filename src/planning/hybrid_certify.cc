@@ -42,46 +42,23 @@ double Model::Impl::Tilt(const BoundaryPoint& f, const Vec3& pose) const {
   return std::abs(Wrap(Angle(Rotate(pose.z(), poly.InwardNormal(f.edge))) - kPi / 2));
 }
 
-bool Model::Impl::OnFaceAfter(const BoundaryPoint& b, double slide) const {
-  const double len = poly.EdgeLength(b.edge);
-  const double along = b.s - cumulative[static_cast<std::size_t>(b.edge)];
-  const double keep = ContactInset(len) + slide - 1e-12;
-  return along >= keep && len - along >= keep;
-}
 
 double Model::Impl::LiftMargin(const Fingers& f, const Vec3& pose, double fraction) const {
-  double best = -INFINITY;
+  const HoldModel hold{&poly,
+                       com_B,
+                       problem.object.mass,
+                       problem.gravity,
+                       problem.gripper.delta,
+                       problem.mu_finger,
+                       problem.gripper.hold_stiffness,
+                       problem.gripper.max_grip_force};
+  const auto face = [&](const BoundaryPoint& b) {
+    return FaceContact{b.p_B, b.edge, b.s - cumulative[static_cast<std::size_t>(b.edge)]};
+  };
   const double max_tilt = fraction * alpha + 1e-12;
-  const Vec2 grasp = GraspW(f, pose), com_W = ToWorld(pose, com_B);
-  const double turn = HoldTurn(grasp, com_W, problem.object.mass * problem.gravity, problem.gripper.hold_stiffness);
-  const double slide = std::abs(turn) * 0.5 * problem.gripper.delta;
-  if (!OnFaceAfter(f.f1, slide) || !OnFaceAfter(f.f2, slide)) return -INFINITY;
-  const Vec3 turned(pose.x(), pose.y(), pose.z() + turn);
-  for (int under = 0; under < 2; ++under) {
-    const BoundaryPoint& a = under == 0 ? f.f1 : f.f2;
-    const BoundaryPoint& b = under == 0 ? f.f2 : f.f1;
-    if (Tilt(a, pose) > max_tilt || Tilt(a, turned) > max_tilt) continue;
-    // The force bound as planned (GripForceNeeded, robustness.h, prices the plan so).
-    if (!GripWithin(FingerContact(a, pose, problem.mu_finger), FingerContact(b, pose, 0.0), problem.mu_finger,
-                    problem.object.mass, com_W, problem.gravity, problem.gripper.max_grip_force)) {
-      continue;
-    }
-    // The hold must hold as planned and as the hold's give turns it (a hold that the
-    // fingers' pushes alone carry, CoM between them, tips off one finger when the
-    // turn carries the CoM past it). The ground lets go of the object at once, so the
-    // turn swings to up to kHoldOvershoot times its static value.
-    double margin = INFINITY;
-    for (const Vec3& at : {pose, SwungPose(pose, turn)}) {
-      const Contact c_under = FingerContact(a, at, problem.mu_finger), c_other = FingerContact(b, at, 0.0);
-      // The push must hold with its contact a little to either side (quasistatic.h).
-      for (const Contact& aside : LiftPushesAside(c_other)) {
-        if (Margin({c_under, aside}, at) < -kMarginTol) margin = -INFINITY;
-      }
-      margin = std::min(margin, Margin({c_under, c_other}, at));
-    }
-    best = std::max(best, margin);
-  }
-  return best;
+  // Either finger may be the one under the object.
+  return std::max(LiftHoldMargin(hold, pose, face(f.f1), face(f.f2), max_tilt, true, true),
+                  LiftHoldMargin(hold, pose, face(f.f2), face(f.f1), max_tilt, true, true));
 }
 
 bool Model::Impl::AboveGround(const Vec2& finger_W) const { return finger_W.y() >= problem.gripper.finger_radius - 1e-12; }

@@ -146,9 +146,6 @@ struct Model::Impl {
 
   double Tilt(const BoundaryPoint& f, const Vec3& pose) const;
 
-  // The finger stays ContactInset from its face's ends also when it slides by `slide`
-  // along the face.
-  bool OnFaceAfter(const BoundaryPoint& b, double slide) const;
 
   // `fraction` of the friction cone's half-angle bounds the under finger's tilt, as
   // held and as turned in the hold (HoldTurn); the turn, which rolls the object about
