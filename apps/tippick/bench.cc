@@ -56,7 +56,7 @@ int RunBench(const BenchOptions& o) {
       std::cerr << "\rbench: case " << done << "/" << mine << " " << c.name << ": " << planner << " run "
                 << run + 1 << "/" << runs << "        " << std::flush;
     };
-    settings.seed = o.seed + 104729 * k;  // a case's runs do not depend on the sharding
+    settings.seed = o.seed + kCaseSeedStride * k;
     const std::vector<BenchPlannerResult> results =
         RunBenchmark(suite.name + "/" + c.name, problem, suite.planners, settings, log, progress);
     std::cerr << "\r" << std::string(78, ' ') << "\r";

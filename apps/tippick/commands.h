@@ -2,9 +2,12 @@
 // Subcommands of the tippick CLI. Each registers itself on the app and, when run,
 // stores its exit code; errors in input are thrown as tippick::InputError.
 
+#include <cstdint>
 #include <string>
 
 #include <CLI/CLI.hpp>
+
+#include "tippick/planning/defaults.h"
 
 namespace tippick::cli {
 
@@ -18,10 +21,13 @@ enum ExitCode : int {
   kExitInternal = 70,
 };
 
-/// Finger friction when neither the command line nor the object file gives one.
-inline constexpr double kDefaultFingerFriction = 0.5;
-/// Ground friction when neither the command line nor the object file gives one.
-inline constexpr double kDefaultGroundFriction = 0.6;
+/// Finger and ground friction when neither the command line nor the object file gives one.
+inline constexpr double kDefaultFingerFriction = tippick::defaults::kFingerFriction;
+inline constexpr double kDefaultGroundFriction = tippick::defaults::kGroundFriction;
+
+/// The seeds of a suite's cases are this far apart (a prime), so that a case's runs
+/// do not depend on which other cases run or on the sharding.
+inline constexpr std::uint64_t kCaseSeedStride = 104729;
 
 /// `tippick inspect OBJECT [--delta D] [--mu-finger M] [--json]`.
 void RegisterInspect(CLI::App& app, int& exit_code);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -23,13 +24,20 @@
 namespace tippick::cli {
 namespace {
 
+// A default value as --help shows it (%g).
+std::string Shown(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
 struct PlanOptions {
   std::string object_path;
   std::optional<double> delta;
   std::optional<double> mu_ground;
   std::optional<std::string> surface;
   std::optional<double> mu_finger;
-  double finger_radius = 0.004;
+  double finger_radius = defaults::kFingerRadius;
   std::optional<double> max_grip_force;
   double tip_clearance = AnalyticPlannerOptions{}.tip_clearance;
   double lift_height = AnalyticPlannerOptions{}.lift_height;
@@ -179,7 +187,7 @@ void RegisterPlan(CLI::App& app, int& exit_code) {
   c->add_option("--mu-ground", o->mu_ground, "object-ground friction coefficient");
   c->add_option("--surface", o->surface, "ground surface name from data/surfaces.yaml");
   c->add_option("--mu-finger", o->mu_finger, "object-finger friction coefficient");
-  c->add_option("--finger-radius", o->finger_radius, "finger radius, m (default 0.004)");
+  c->add_option("--finger-radius", o->finger_radius, "finger radius, m (default " + Shown(defaults::kFingerRadius) + ")");
   c->add_option("--max-grip-force", o->max_grip_force,
                 "lift only where the fingers need at most this total normal force to hold the object, N "
                 "(default: no bound)");

@@ -27,6 +27,10 @@
 namespace tippick::cli {
 namespace {
 
+// Screening trials draw their noise from a stream this far from the reported trials' seed,
+// so that the plan chosen by screening is judged on trials it was not chosen by.
+constexpr std::uint64_t kScreenSeedOffset = 7777777;
+
 struct SimulateOptions {
   std::string plan;
   std::string suite;
@@ -166,7 +170,7 @@ Candidate ChoosePlan(const PlanningProblem& problem, const std::vector<std::stri
     if (planners.size() == 1) return c;
     // The noise-free replay and the screening trials run side by side.
     std::vector<TrialBatch> batches{TrialBatch{c.plan, 1, NoiseModel{}, seed, settings}};
-    if (screen > 0) batches.push_back(TrialBatch{c.plan, screen, noise, seed + 7777777, settings});
+    if (screen > 0) batches.push_back(TrialBatch{c.plan, screen, noise, seed + kScreenSeedOffset, settings});
     int score = 0;
     for (const TrialsReport& r : RunTrialBatches(batches, threads)) score += r.successes;
     if (score > best_score) {
@@ -216,12 +220,12 @@ int RunSuite(const SimulateOptions& o, const NoiseModel& noise, int trials) {
     PlanningProblem problem = LoadBenchCase(c, surfaces);
     if (o.max_grip_force) problem.gripper.max_grip_force = *o.max_grip_force;
     const Candidate chosen =
-        ChoosePlan(problem, planners, o.screen, noise, o.seed + 104729 * k, Settings(o), o.threads, o.allow_squeeze);
+        ChoosePlan(problem, planners, o.screen, noise, o.seed + kCaseSeedStride * k, Settings(o), o.threads, o.allow_squeeze);
     const Plan& plan = chosen.plan;
     row.planner = chosen.planner;
     row.plan_status = plan.status == PlanStatus::kSolved ? "solved" : std::string(ToString(plan.status)) + ": " + plan.reason;
     if (plan.status == PlanStatus::kSolved) {
-      batches.push_back(TrialBatch{plan, trials, noise, o.seed + 104729 * k, Settings(o)});
+      batches.push_back(TrialBatch{plan, trials, noise, o.seed + kCaseSeedStride * k, Settings(o)});
       batch_row.push_back(k);
     }
     rows.push_back(row);

@@ -90,7 +90,7 @@ bool FrictionRobust(const Attempt& a) { return a.friction_share <= kGroundFricti
 std::vector<std::pair<Finger, Finger>> GraspVariants(const Polygon& poly, const AntipodalPair& pair) {
   std::vector<std::pair<Finger, Finger>> out{{Finger{pair.point_a, pair.edge_a}, Finger{pair.point_b, pair.edge_b}}};
   const Vec2 da = poly.EdgeDirection(pair.edge_a), db = poly.EdgeDirection(pair.edge_b);
-  if (std::abs(da.x() * db.y() - da.y() * db.x()) > 1e-12 || da.dot(db) > 0) return out;
+  if (std::abs(da.x() * db.y() - da.y() * db.x()) > kRoundoff || da.dot(db) > 0) return out;
   const double la = poly.EdgeLength(pair.edge_a), lb = poly.EdgeLength(pair.edge_b);
   const double ta = (pair.point_a - poly.vertex(pair.edge_a)).dot(da);
   const double tb = (pair.point_b - poly.vertex(pair.edge_b)).dot(db);
@@ -112,14 +112,14 @@ std::vector<std::pair<Finger, Finger>> GraspVariants(const Polygon& poly, const 
 // fewer regrasps.
 bool Preferred(const Attempt& a, const Attempt& b) {
   if (a.criteria.squeeze_free != b.criteria.squeeze_free) return a.criteria.squeeze_free;
-  if (std::abs(a.criteria.lift_tilt - b.criteria.lift_tilt) > 1e-12) {
+  if (std::abs(a.criteria.lift_tilt - b.criteria.lift_tilt) > kRoundoff) {
     return a.criteria.lift_tilt < b.criteria.lift_tilt;
   }
   if (FrictionRobust(a) != FrictionRobust(b)) return FrictionRobust(a);
   if (!FrictionRobust(a) && std::abs(a.friction_share - b.friction_share) > 1e-6) {
     return a.friction_share < b.friction_share;
   }
-  if (std::abs(a.antipodal_margin - b.antipodal_margin) > 1e-12) return a.antipodal_margin > b.antipodal_margin;
+  if (std::abs(a.antipodal_margin - b.antipodal_margin) > kRoundoff) return a.antipodal_margin > b.antipodal_margin;
   return a.regrasps < b.regrasps;
 }
 

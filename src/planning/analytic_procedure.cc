@@ -77,9 +77,9 @@ class Procedure {
     for (int guard = 0; guard < 200000; ++guard) {
       if (ground_hit_) return ground_hit_;
       const double tilt = Wrap(Angle(NormalW(f1_, pose_)) - kPi / 2);  // finger 1 normal vs up
-      if (std::abs(tilt) <= alpha + 1e-12) {
+      if (std::abs(tilt) <= alpha + kRoundoff) {
         if (TryLift()) return ground_hit_;
-        if (tilt >= alpha - 1e-12) {
+        if (tilt >= alpha - kRoundoff) {
           return "no grasp holds the object off the ground while finger 1 is under it";
         }
       }
@@ -90,7 +90,7 @@ class Procedure {
       const double to_cone = -tilt - alpha;  // > 0 while finger 1 is still below the cone
       double phi = std::min(to_switch, MaxIncrement(pivot_W));
       bool switching = to_switch <= phi;
-      if (to_cone > 1e-12 && to_cone < phi) {
+      if (to_cone > kRoundoff && to_cone < phi) {
         phi = to_cone;
         switching = false;
       }
@@ -175,7 +175,7 @@ class Procedure {
   }
 
   bool FingerBelowClearance(const Finger& f, const Vec3& pose) const {
-    return FingerW(f, pose).y() < s_.finger_radius - 1e-12;
+    return FingerW(f, pose).y() < s_.finger_radius - kRoundoff;
   }
 
   bool Holds(const std::vector<Contact>& contacts, const Vec3& pose) {
@@ -218,7 +218,7 @@ class Procedure {
     const auto face = [&](const Finger& f) {
       return FaceContact{f.p_B, f.edge, (f.p_B - s_.polygon.vertex(f.edge)).dot(s_.polygon.EdgeDirection(f.edge))};
     };
-    return LiftHoldMargin(hold, pose, face(f1), face(f2), c_.lift_tilt + 1e-12, c_.squeeze_free, false) >= -kMarginTol;
+    return LiftHoldMargin(hold, pose, face(f1), face(f2), c_.lift_tilt + kRoundoff, c_.squeeze_free, false) >= -kMarginTol;
   }
 
   // Largest rotation about `center` that keeps every moving point within max_travel:
@@ -262,7 +262,7 @@ class Procedure {
       if (std::abs(offset) < 1e-9) continue;  // finger 2 itself
       const double len = poly.EdgeLength(h.edge);
       const double inset = ContactInset(len);
-      const bool usable = h.t * len >= inset - 1e-12 && (1 - h.t) * len >= inset - 1e-12;
+      const bool usable = h.t * len >= inset - kRoundoff && (1 - h.t) * len >= inset - kRoundoff;
       hits.push_back(Hit{offset, Finger{h.p_B, h.edge}, usable});
     }
     // How far finger 2 turns about finger 1 to reach a hit, going in direction dir.

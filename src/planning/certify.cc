@@ -56,7 +56,7 @@ double Tilt(const HoldModel& m, const FaceContact& f, const Vec3& pose) {
 
 bool OnFaceAfter(const HoldModel& m, const FaceContact& f, double slide) {
   const double len = m.polygon->EdgeLength(f.edge);
-  const double keep = ContactInset(len) + slide - 1e-12;
+  const double keep = ContactInset(len) + slide - kRoundoff;
   return f.along >= keep && len - f.along >= keep;
 }
 

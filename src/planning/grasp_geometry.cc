@@ -52,7 +52,7 @@ double SwitchAngle(const std::vector<Vec2>& vertices_W, int pivot, double dir, i
   // Looked at: not the pivot, nor within 1e-12 of it. |d| as rounded is at least
   // |d.x| (1 - 2 eps), so no square root is needed when a coordinate is >= 2e-12.
   const auto looked_at = [&](int i, const Vec2& d) {
-    return i != pivot && (std::abs(d.x()) >= 2e-12 || std::abs(d.y()) >= 2e-12 || !(d.norm() < 1e-12));
+    return i != pivot && (std::abs(d.x()) >= 2e-12 || std::abs(d.y()) >= 2e-12 || !(d.norm() < kRoundoff));
   };
   int ref = -1;
   Vec2 m_ref = Vec2::Zero();
@@ -93,7 +93,7 @@ double SwitchAngle(const std::vector<Vec2>& vertices_W, int pivot, double dir, i
       }
       phi = phi_of(d);
     }
-    if (phi > 1e-12 && phi < best) {
+    if (phi > kRoundoff && phi < best) {
       best = phi;
       *landing = i;
     }
@@ -111,7 +111,7 @@ std::vector<CircleHit> CircleHits(const Polygon& polygon, const Vec2& c_B, doubl
     if (disc < 0) continue;
     for (const double sign : {-1.0, 1.0}) {
       const double t = (-qb + sign * std::sqrt(disc)) / (2 * qa);
-      if (t < -1e-12 || t > 1 + 1e-12) continue;
+      if (t < -kRoundoff || t > 1 + kRoundoff) continue;
       hits.push_back(CircleHit{i, t, Vec2(a + std::clamp(t, 0.0, 1.0) * d)});
     }
   }

@@ -55,13 +55,13 @@ double Model::Impl::LiftMargin(const Fingers& f, const Vec3& pose, double fracti
   const auto face = [&](const BoundaryPoint& b) {
     return FaceContact{b.p_B, b.edge, b.s - cumulative[static_cast<std::size_t>(b.edge)]};
   };
-  const double max_tilt = fraction * alpha + 1e-12;
+  const double max_tilt = fraction * alpha + kRoundoff;
   // Either finger may be the one under the object.
   return std::max(LiftHoldMargin(hold, pose, face(f.f1), face(f.f2), max_tilt, true, true),
                   LiftHoldMargin(hold, pose, face(f.f2), face(f.f1), max_tilt, true, true));
 }
 
-bool Model::Impl::AboveGround(const Vec2& finger_W) const { return finger_W.y() >= problem.gripper.finger_radius - 1e-12; }
+bool Model::Impl::AboveGround(const Vec2& finger_W) const { return finger_W.y() >= problem.gripper.finger_radius - kRoundoff; }
 
 bool Model::Impl::Collides(const Vec3& pose, const Vec2& f1_W, const Vec2& f2_W, bool with_object) const {
   const double r = problem.gripper.finger_radius;

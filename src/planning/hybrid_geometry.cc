@@ -23,7 +23,7 @@ Model::Impl::BoundaryPoint Model::Impl::Point(int edge, double t) const {
   b.edge = edge;
   b.p_B = poly.vertex(edge) + t * (poly.vertex(edge + 1) - poly.vertex(edge));
   b.s = cumulative[static_cast<std::size_t>(edge)] + t * len;
-  b.usable = t * len >= inset - 1e-12 && (1 - t) * len >= inset - 1e-12;
+  b.usable = t * len >= inset - kRoundoff && (1 - t) * len >= inset - kRoundoff;
   return b;
 }
 
@@ -94,7 +94,7 @@ bool Model::Impl::ArmTakes(const Vec2& base, const Vec2& f1_W, const Vec2& f2_W)
   if (!arm) return true;
   if (std::abs((f1_W - base).norm() - arm->link_a) > arm->reach_tolerance) return false;
   const Vec2 q = Joints(base, f1_W, f2_W);
-  return q.x() <= arm->theta1.max + 1e-12 && q.y() <= arm->theta2.max + 1e-12;
+  return q.x() <= arm->theta1.max + kRoundoff && q.y() <= arm->theta2.max + kRoundoff;
 }
 
 bool Model::Impl::ArmMoves(const Vec2& base, const Vec2& f1_from, const Vec2& f2_from, const Vec2& f1_to,

@@ -130,7 +130,7 @@ State Model::Impl::Tip(const State& s, const Control& c, Trace* trace) const {
   bool lift_at_start[2];
   for (int g = 0; g < 2; ++g) lift_at_start[g] = LiftMargin(*f, Pose(cur), guard_fractions[g]) >= -kMarginTol;
   double turned = 0.0;
-  while (turned < total - 1e-12) {
+  while (turned < total - kRoundoff) {
     const Vec3 pose = Pose(cur);
     const std::vector<Vec2> vertices = VerticesW(pose);
     const Vec2 pivot_W(cur.x, 0.0);
@@ -299,7 +299,7 @@ State Model::Impl::Regrasp(const State& s, const Control& c, bool about_finger1,
     return Vec2(stay.p_B + problem.gripper.delta * Vec2(std::cos(a), std::sin(a)));
   };
   if (poly.ContainsStrictly(swung(1, 2), 0.0)) return Broken(s);
-  if (LowestOnArc(stay_W.y(), start + pose.z(), landing->swing) < problem.gripper.finger_radius - 1e-12) {
+  if (LowestOnArc(stay_W.y(), start + pose.z(), landing->swing) < problem.gripper.finger_radius - kRoundoff) {
     return Broken(s);
   }
   if (!SwingClearsCorners(stay.p_B, move.p_B, landing->point.p_B, start, landing->swing)) return Broken(s);

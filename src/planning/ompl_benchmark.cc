@@ -26,6 +26,10 @@ namespace oc = ompl::control;
 namespace tippick {
 namespace {
 
+// The planners of one case get seeds this far apart (a prime), so that no two draw the
+// same stream.
+constexpr std::uint64_t kPlannerSeedStride = 7919;
+
 class AnalyticPlanner : public ob::Planner {
  public:
   AnalyticPlanner(const oc::SpaceInformationPtr& si, const PlanningProblem& problem)
@@ -93,7 +97,7 @@ std::vector<BenchPlannerResult> RunBenchmark(const std::string& experiment, cons
     if (name == "analytic") {
       p = std::make_shared<AnalyticPlanner>(ss.getSpaceInformation(), problem);
     } else if (name.rfind("ompl:", 0) == 0) {
-      p = setup.MakePlanner(name.substr(5), settings.seed + 7919 * (i + 1));
+      p = setup.MakePlanner(name.substr(5), settings.seed + kPlannerSeedStride * (i + 1));
     } else {
       ThrowInvalidData("benchmark: unknown planner '" + name + "'");
     }

@@ -13,6 +13,10 @@
 namespace tippick::quasistatic {
 
 inline constexpr double kOnGround = 1e-9;     // m: a vertex this close to y = 0 touches
+/// m or rad: a length or an angle this small is rounding, not geometry (a few hundred
+/// ulps of the metre-sized coordinates the planners work in). Comparisons that must not
+/// flip on rounding allow it.
+inline constexpr double kRoundoff = 1e-12;
 inline constexpr double kMarginTol = 1e-9;    // m: equilibrium margin that still counts
 inline constexpr double kAngularSpeed = 0.5;  // rad/s, nominal, for waypoint times
 inline constexpr double kLinearSpeed = 0.02;  // m/s, nominal, for waypoint times

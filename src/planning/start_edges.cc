@@ -4,6 +4,7 @@
 #include <string>
 
 #include "planning/grasp_geometry.h"
+#include "planning/quasistatic.h"
 #include "tippick/errors.h"
 #include "tippick/planning/plan.h"
 #include "tippick/planning/scene.h"
@@ -18,7 +19,7 @@ std::size_t BottomEdge(const std::vector<RestingEdge>& edges, const Polygon& pol
   double best_cos = -2.0;
   for (std::size_t k = 0; k < edges.size(); ++k) {
     const Vec2 d = (poly.vertex(edges[k].end_vertex) - poly.vertex(edges[k].index)).normalized();
-    if (d.x() > best_cos + 1e-12) {
+    if (d.x() > best_cos + kRoundoff) {
       best_cos = d.x();
       best = k;
     }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "tippick/planning/defaults.h"
 #include "tippick/planning/plan.h"
 #include "tippick/planning/problem.h"
 
@@ -15,11 +16,11 @@ namespace tippick {
 /// hybrid search").
 struct HybridModelOptions {
   double max_tip = 0.35;          ///< rad, the largest tip of one operation (~20 degrees)
-  double max_rotation = 0.017453292519943295;  ///< per recorded waypoint, rad (1 degree)
-  double max_travel = 0.002;      ///< per recorded waypoint, m
+  double max_rotation = defaults::kMaxRotation;  ///< per recorded waypoint, rad
+  double max_travel = defaults::kMaxTravel;      ///< per recorded waypoint, m
   /// Lowest vertex height after the lift, m, also with the object turned in the hold
   /// (LiftRise, as the analytic planner's).
-  double lift_height = 0.020;
+  double lift_height = defaults::kLiftHeight;
   /// The finger under the object at the lift: its normal within this fraction of
   /// its friction cone's half-angle from the vertical (1: anywhere in the cone, as
   /// the analytic planner's second pass; tips also stop at half of it).
@@ -29,7 +30,7 @@ struct HybridModelOptions {
   /// on the object). The ground and one finger still certify every tip increment;
   /// the increments also keep where the idle finger would stand within max_travel,
   /// so the tips' increments, and with them the searches, depend on it.
-  double tip_clearance = 0.0002;
+  double tip_clearance = defaults::kTipClearance;
   /// A regrasp's swing keeps the moving finger at least this far from every corner
   /// (vertex) of the object it passes, m; corners this near where the swing leaves or
   /// lands are exempt. A swing that grazes a corner catches it with any error of the

@@ -11,6 +11,7 @@
 #include "tippick/geometry/object_model.h"
 #include "tippick/kinematics/dd_arm.h"
 #include "tippick/planning/collision.h"
+#include "tippick/planning/defaults.h"
 #include "tippick/planning/plan.h"
 #include "tippick/planning/scene.h"
 
@@ -19,7 +20,7 @@ namespace tippick {
 /// Two rigid point fingers at a fixed distance.
 struct GripperSpec {
   double delta = 0.0;            ///< finger distance, m, > 0
-  double finger_radius = 0.004;  ///< m; fingers keep at least this far above the ground
+  double finger_radius = defaults::kFingerRadius;  ///< m; fingers keep at least this far above the ground
   /// Largest total normal force the two fingers may need to hold the lifted object, N
   /// (> 0). A lifted state counts only when the gentlest force distribution that holds
   /// it, both fingers with friction (MinimumNormalForce, mechanics/grip_force.h), needs
@@ -56,8 +57,8 @@ struct PlanningProblem {
 
   ObjectModel object;
   GripperSpec gripper;
-  double mu_ground = 0.6;  ///< object-ground friction
-  double mu_finger = 0.5;  ///< object-finger friction
+  double mu_ground = defaults::kGroundFriction;  ///< object-ground friction
+  double mu_finger = defaults::kFingerFriction;  ///< object-finger friction
   double gravity = kStandardGravity;
   int rest_edge = -1;      ///< resting edge at the start (hull edge index); -1: choose
   Scene scene;             ///< obstacles and the CoM's start x; default: bare ground, x = 0
@@ -78,9 +79,9 @@ Plan PlanSkeleton(const PlanningProblem& problem, const std::string& planner, st
 
 /// Settings of the analytic planner, with the defaults the CLI uses.
 struct AnalyticPlannerOptions {
-  double max_rotation = 0.017453292519943295;  ///< per waypoint, rad (1 degree)
-  double max_travel = 0.002;                   ///< per waypoint, m, fingers and object
-  double lift_height = 0.020;                  ///< lowest vertex height after the lift, m, also with
+  double max_rotation = defaults::kMaxRotation;  ///< per waypoint, rad
+  double max_travel = defaults::kMaxTravel;     ///< per waypoint, m, fingers and object
+  double lift_height = defaults::kLiftHeight;   ///< lowest vertex height after the lift, m, also with
                                                ///< the object turned in the hold (LiftRise)
   bool try_ccw = true;                         ///< tip counter-clockwise (the paper's case)
   bool try_cw = true;                          ///< tip clockwise (its mirror)
@@ -88,7 +89,7 @@ struct AnalyticPlannerOptions {
   /// m (the gripper turned about the holding finger); 0 keeps both on the object. Two
   /// fingers on an object at a fixed distance overconstrain it, and a rigid pair on a
   /// chord of parallel faces wedges it (docs/simulation.md).
-  double tip_clearance = 0.0002;
+  double tip_clearance = defaults::kTipClearance;
   /// Fall back to the paper's own model (Lemma 1: tip and lift with both fingers'
   /// friction) where no squeeze-free plan exists. Such a plan may hold only while the
   /// fingers squeeze the object, which a gripper that cannot close cannot promise: the

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "tippick/planning/defaults.h"
 #include "tippick/types.h"
 
 namespace tippick {
@@ -81,9 +82,9 @@ struct SceneObject {
 struct SceneSpec {
   SceneObject object;
   bool ground = true;            ///< the plane y = 0
-  double mu_ground = 0.6;        ///< object-ground friction
-  double mu_finger = 0.5;        ///< object-finger friction
-  double finger_radius = 0.004;  ///< m
+  double mu_ground = defaults::kGroundFriction;  ///< object-ground friction
+  double mu_finger = defaults::kFingerFriction;  ///< object-finger friction
+  double finger_radius = defaults::kFingerRadius;  ///< m
   std::vector<Vec2> fingers;     ///< 0 to 2 finger centres at the start, world frame
   Vec2 gravity = Vec2(0, -kStandardGravity);  ///< world frame; tilt it to model a slope
 };
