@@ -66,6 +66,7 @@ add_library(tippick SHARED
   src/planning/ompl_benchmark.cc
   src/kinematics/dd_arm.cc
   src/trajectory/trajectory.cc
+  src/trajectory/trajectory_file.cc
   src/io/yaml_field.cc
   src/io/object_file.cc
   src/io/plan_file.cc
@@ -75,6 +76,7 @@ add_library(tippick SHARED
   src/io/svg_render.cc
   src/simulation/mjcf_builder.cc
   src/simulation/physics_scene.cc
+  src/simulation/finger_paths.cc
   src/simulation/physics.cc
   src/simulation/monte_carlo.cc
   src/io/simulation_report.cc
@@ -182,6 +184,7 @@ if(TIPPICK_BUILD_TESTS)
     tests/simulation/calibration_test.cc
     tests/simulation/replay_test.cc
     tests/simulation/monte_carlo_test.cc
+    tests/simulation/trajectory_replay_test.cc
     tests/golden/replay_golden_test.cc
   )
   target_link_libraries(tippick_tests PRIVATE tippick Catch2::Catch2 CGAL::CGAL)

@@ -23,12 +23,14 @@
 #include "tippick/planning/analytic_planner.h"
 #include "tippick/planning/ompl_planner.h"
 #include "tippick/simulation/monte_carlo.h"
+#include "tippick/trajectory/trajectory.h"
 
 namespace tippick::cli {
 namespace {
 
 struct SimulateOptions {
   std::string plan;
+  std::string trajectory;  // replay this trajectory of the plan instead of the plan's own motion
   std::string suite;
   std::string output;
   std::string reference;
@@ -42,6 +44,7 @@ struct SimulateOptions {
   double mount_rotation_stiffness = SimulationSettings{}.mount_rotation_stiffness;  // N m/rad
   std::optional<double> max_grip_force;
   bool allow_squeeze = false;
+  bool guarded = false;  // the reactive guards (ReplayGuards::kGuarded); default open loop
   int threads = 0;  // 0: one per core
   bool json = false;
 };
@@ -78,6 +81,7 @@ SimulationSettings Settings(const SimulateOptions& o) {
   s.time_scale = o.time_scale;
   s.mount_stiffness = o.mount_stiffness;
   s.mount_rotation_stiffness = o.mount_rotation_stiffness;
+  s.guards = o.guarded ? ReplayGuards::kGuarded : ReplayGuards::kOpenLoop;
   return s;
 }
 
@@ -86,20 +90,26 @@ int RunOnePlan(const SimulateOptions& o, const NoiseModel& noise, int trials) {
   if (plan.status != PlanStatus::kSolved) {
     ThrowInvalidData(o.plan + ": the plan's status is '" + ToString(plan.status) + "'; only a solved plan can be simulated");
   }
+  TrialBatch batch{plan, trials, noise, o.seed, Settings(o), std::nullopt};
+  if (!o.trajectory.empty()) batch.trajectory = ReadTrajectoryCsv(o.trajectory);
   const bool bar = !o.json && trials > 1;
-  const TrialsReport report = RunTrials(
-      plan, trials, noise, o.seed, Settings(o),
-      [&](int done, int total) {
-        if (bar) ShowProgress("trials", done, total);
-      },
-      o.threads);
+  TrialsReport report;
+  try {
+    report = RunTrialBatches({batch}, o.threads, [&](int done, int total, std::size_t) {
+      if (bar) ShowProgress("trials", done, total);
+    }).front();
+  } catch (const InputError& e) {
+    if (o.trajectory.empty()) throw;
+    throw InputError(e.kind(), o.trajectory + ": " + e.what());
+  }
   if (bar) ClearProgress();
   if (o.json) {
     std::cout << TrialsJson(report) << '\n';
   } else {
-    std::cout << ToString(plan.task) << " of " << plan.object_name << " in simulation: " << report.successes << "/"
-              << report.trials << " trials succeeded (" << Percent(report.successes, report.trials) << "; noise "
-              << NoiseSpec(noise) << ", seed " << o.seed << ")\n";
+    std::cout << ToString(plan.task) << " of " << plan.object_name << " in simulation"
+              << (o.trajectory.empty() ? "" : " along " + o.trajectory) << ": " << report.successes << "/"
+              << report.trials << " trials succeeded (" << Percent(report.successes, report.trials) << "; "
+              << ReplayGuardsName(report.guards) << "; noise " << NoiseSpec(noise) << ", seed " << o.seed << ")\n";
     std::map<std::string, int> reasons;
     for (const TrialFailure& f : report.failures) ++reasons[FailureReasonName(f.reason)];
     for (const auto& [reason, count] : reasons) std::cout << "  " << count << " x " << reason << '\n';
@@ -165,8 +175,8 @@ Candidate ChoosePlan(const PlanningProblem& problem, const std::vector<std::stri
     if (c.plan.status != PlanStatus::kSolved) continue;
     if (planners.size() == 1) return c;
     // The noise-free replay and the screening trials run side by side.
-    std::vector<TrialBatch> batches{TrialBatch{c.plan, 1, NoiseModel{}, seed, settings}};
-    if (screen > 0) batches.push_back(TrialBatch{c.plan, screen, noise, seed + 7777777, settings});
+    std::vector<TrialBatch> batches{TrialBatch{c.plan, 1, NoiseModel{}, seed, settings, std::nullopt}};
+    if (screen > 0) batches.push_back(TrialBatch{c.plan, screen, noise, seed + 7777777, settings, std::nullopt});
     int score = 0;
     for (const TrialsReport& r : RunTrialBatches(batches, threads)) score += r.successes;
     if (score > best_score) {
@@ -221,7 +231,7 @@ int RunSuite(const SimulateOptions& o, const NoiseModel& noise, int trials) {
     row.planner = chosen.planner;
     row.plan_status = plan.status == PlanStatus::kSolved ? "solved" : std::string(ToString(plan.status)) + ": " + plan.reason;
     if (plan.status == PlanStatus::kSolved) {
-      batches.push_back(TrialBatch{plan, trials, noise, o.seed + 104729 * k, Settings(o)});
+      batches.push_back(TrialBatch{plan, trials, noise, o.seed + 104729 * k, Settings(o), std::nullopt});
       batch_row.push_back(k);
     }
     rows.push_back(row);
@@ -253,14 +263,20 @@ int RunSuite(const SimulateOptions& o, const NoiseModel& noise, int trials) {
     std::snprintf(bound, sizeof bound, " (lifts needing at most %g N between the fingers)", *o.max_grip_force);
     planner_text += bound;
   }
-  const std::string settings = "Planner " + planner_text + "; " + std::to_string(trials) + " trials per case; noise " +
-                               NoiseSpec(noise) + " (torque error: in the force guard of regrasp landings); seed " +
-                               std::to_string(o.seed) + "; paper: " + (reference.empty() ? "none" : reference) + ".";
+  const std::string replay = o.guarded ? "guarded (regrasp landings wait for finger 2 to press, the lift's start "
+                                         "for a listed finger to touch)"
+                                       : "open loop (the fingers follow the plan's motion, no guards)";
+  const std::string settings = "Planner " + planner_text + "; replay " + replay + "; " + std::to_string(trials) +
+                               " trials per case; noise " + NoiseSpec(noise) +
+                               (o.guarded ? " (torque error: in the force guard of regrasp landings)" : "") +
+                               "; seed " + std::to_string(o.seed) + "; paper: " +
+                               (reference.empty() ? "none" : reference) + ".";
   WriteText(base + ".csv", SimulationCsv(rows));
-  WriteText(base + ".md", SimulationMarkdown(rows, suite.name + " in simulation", settings));
-  WriteText(base + ".svg", SimulationSvg(rows, suite.name + ": success rate, paper vs simulation"));
+  const std::string mode = ReplayGuardsName(Settings(o).guards);
+  WriteText(base + ".md", SimulationMarkdown(rows, suite.name + " in simulation, " + mode, settings));
+  WriteText(base + ".svg", SimulationSvg(rows, suite.name + ": success rate, paper vs simulation (" + mode + ")"));
   const SimulationTotals t = TotalsOf(rows);
-  std::cout << suite.name << " in simulation: picking " << t.pick_successes << "/" << t.pick_trials << " ("
+  std::cout << suite.name << " in simulation (" << ReplayGuardsName(Settings(o).guards) << "): picking " << t.pick_successes << "/" << t.pick_trials << " ("
             << Percent(t.pick_successes, t.pick_trials) << "), placing " << t.place_successes << "/" << t.place_trials
             << " (" << Percent(t.place_successes, t.place_trials) << ")";
   if (t.pick_cases_without_plan + t.place_cases_without_plan > 0) {
@@ -290,6 +306,8 @@ int RunSimulate(const SimulateOptions& o) {
     throw CLI::ValidationError("--mount-rotation-stiffness", "must be in [0, 100] N m/rad (0: the finger springs alone)");
   if (o.max_grip_force && o.suite.empty()) throw CLI::ValidationError("--max-grip-force", "needs --suite");
   if (o.allow_squeeze && o.suite.empty()) throw CLI::ValidationError("--allow-squeeze", "needs --suite");
+  if (!o.trajectory.empty() && o.plan.empty())
+    throw CLI::ValidationError("--trajectory", "needs the plan it was made from (PLAN), not --suite");
   if (o.max_grip_force && !(*o.max_grip_force > 0.0)) throw CLI::ValidationError("--max-grip-force", "must be > 0 N");
   const std::vector<std::string>& names = OmplPlannerNames();
   if (o.planner != "analytic" &&
@@ -308,6 +326,12 @@ void RegisterSimulate(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<SimulateOptions>();
   CLI::App* c = app.add_subcommand("simulate", "Replay a plan in a physics engine (MuJoCo): success and why not");
   c->add_option("PLAN", o->plan, "plan file (JSON)");
+  c->add_option("--trajectory", o->trajectory,
+                "replay this trajectory of PLAN (tippick trajectory's CSV): the fingers follow its samples, the plan "
+                "gives the object and what is checked");
+  c->add_flag("--guarded", o->guarded,
+              "run the reactive guards: a regrasp's landing waits until finger 2 presses, the lift's start until a "
+              "listed finger touches (default: open loop, as an arm playing its trajectory)");
   c->add_option("--suite", o->suite, "plan and simulate every case of a suite file instead (YAML)");
   c->add_option("-o,--output", o->output, "with --suite: folder for SUITE_simulation.{csv,md,svg}");
   c->add_option("--paper", o->reference,

@@ -25,10 +25,9 @@ struct TrajectoryOptions {
   EndEffectorLimits limits;
 };
 
+// A limit given on the command line (none given: infinity, no limit).
 void CheckPositive(double value, const char* flag, const char* unit) {
-  if (!(std::isfinite(value) && value > 0.0)) {
-    ThrowInvalidData(std::string(flag) + " must be finite and > 0 " + unit);
-  }
+  if (!(value > 0.0)) ThrowInvalidData(std::string(flag) + " must be > 0 " + unit);
 }
 
 std::string Fixed(double value, int digits) {
@@ -72,6 +71,15 @@ int RunTrajectory(const TrajectoryOptions& o) {
   } else {
     std::cout << "end-effector space";
   }
+  const StretchReport& st = timed.stretch;
+  if (st.stretched == 0) {
+    std::cout << "; the plan's times, none stretched";
+  } else {
+    std::cout << "; " << st.stretched << " of " << st.intervals << " intervals stretched for the "
+              << (timed.joint_space ? "arm's joint" : "end-effector") << " limits (+" << Fixed(st.added_time, 3)
+              << " s, the most x" << Fixed(st.largest_factor, 2) << ")";
+    if (st.common_scale > 0) std::cout << ", then every interval x" << Fixed(st.common_scale, 3);
+  }
   std::cout << "; written to " << o.output << '\n';
   return kExitOk;
 }
@@ -89,16 +97,16 @@ void RegisterTrajectory(CLI::App& app, int& exit_code) {
   c->add_option("--rate", o->rate_hz, "sample rate, Hz (default 100)");
   // Without an arm the limits are the end-effector's; with one they are the arm file's.
   c->add_option("--max-speed", o->limits.max_linear_speed,
-                "finger 1 x and y speed limit, m/s (default 0.05)")
+                "finger 1 x and y speed limit, m/s (default none: the plan's times)")
       ->excludes(arm);
   c->add_option("--max-accel", o->limits.max_linear_acceleration,
-                "finger 1 x and y acceleration limit, m/s^2 (default 0.2)")
+                "finger 1 x and y acceleration limit, m/s^2 (default none)")
       ->excludes(arm);
   c->add_option("--max-angular-speed", o->limits.max_angular_speed,
-                "phi speed limit, rad/s (default 1)")
+                "phi speed limit, rad/s (default none)")
       ->excludes(arm);
   c->add_option("--max-angular-accel", o->limits.max_angular_acceleration,
-                "phi acceleration limit, rad/s^2 (default 4)")
+                "phi acceleration limit, rad/s^2 (default none)")
       ->excludes(arm);
   c->callback([o, &exit_code] { exit_code = RunTrajectory(*o); });
 }

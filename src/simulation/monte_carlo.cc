@@ -241,8 +241,9 @@ std::vector<TrialsReport> RunTrialBatches(const std::vector<TrialBatch>& batches
   std::vector<SimulationResult> results(jobs.size());
   const auto run = [&](std::size_t j) {
     const TrialBatch& batch = batches[jobs[j].batch];
-    results[j] = SimulatePlan(batch.plan, batch.settings,
-                              SampleNoise(batch.noise, batch.seed, jobs[j].trial, tangents[jobs[j].batch]));
+    const PhysicalPerturbation noise = SampleNoise(batch.noise, batch.seed, jobs[j].trial, tangents[jobs[j].batch]);
+    results[j] = batch.trajectory ? SimulateTrajectory(batch.plan, *batch.trajectory, batch.settings, noise)
+                                  : SimulatePlan(batch.plan, batch.settings, noise);
   };
   const auto report = [&](int done, std::size_t j) {
     if (progress) progress(done, total, jobs[j].batch);
@@ -256,7 +257,10 @@ std::vector<TrialsReport> RunTrialBatches(const std::vector<TrialBatch>& batches
     RunPool(workers, jobs.size(), run, report);
   }
   std::vector<TrialsReport> reports(batches.size());
-  for (std::size_t b = 0; b < batches.size(); ++b) reports[b].trials = batches[b].trials;
+  for (std::size_t b = 0; b < batches.size(); ++b) {
+    reports[b].trials = batches[b].trials;
+    reports[b].guards = batches[b].settings.guards;
+  }
   for (std::size_t j = 0; j < jobs.size(); ++j) {
     TrialsReport& r = reports[jobs[j].batch];
     const SimulationResult& result = results[j];
@@ -276,7 +280,7 @@ TrialsReport RunTrials(const Plan& plan, int trials, const NoiseModel& noise, st
   if (trials < 1) ThrowInvalidData("the number of trials must be >= 1");
   std::function<void(int, int, std::size_t)> each;
   if (progress) each = [&progress](int done, int total, std::size_t) { progress(done, total); };
-  return RunTrialBatches({TrialBatch{plan, trials, noise, seed, settings}}, threads, each).front();
+  return RunTrialBatches({TrialBatch{plan, trials, noise, seed, settings, std::nullopt}}, threads, each).front();
 }
 
 std::string TrialsJson(const TrialsReport& report) {
@@ -285,7 +289,10 @@ std::string TrialsJson(const TrialsReport& report) {
     failures.push_back({{"trial", f.trial}, {"reason", FailureReasonName(f.reason)}, {"t", f.t}, {"message", f.message}});
   }
   const nlohmann::ordered_json out{
-      {"trials", report.trials}, {"successes", report.successes}, {"failures", failures}};
+      {"trials", report.trials},
+      {"successes", report.successes},
+      {"replay", ReplayGuardsName(report.guards)},
+      {"failures", failures}};
   return out.dump();
 }
 

@@ -19,6 +19,9 @@ constexpr double kSamePoint = 1e-12;
 // Finger distance the plan must keep, as tippick verify's rule 1.
 constexpr double kDeltaTolerance = 1e-6;
 constexpr std::size_t kMaxSamples = 10'000'000;
+// Waypoints closer in time than this (s) are at the same time.
+constexpr double kSameTime = 1e-9;
+constexpr int kMaxStretchPasses = 200;
 constexpr double kMaxRepairPasses = 500;
 // Bounds the repair work on huge plans; the common scale still makes them valid.
 constexpr double kMaxRepairWork = 5e7;
@@ -61,10 +64,10 @@ double HermiteAcceleration(double q0, double q1, double v0, double v1, double h,
 // Knot velocities: the derivative at the knot of the parabola through it and its two
 // neighbours (exact for constant acceleration, so a ramp keeps its acceleration), made
 // monotone as Fritsch and Carlson do: zero at the ends (at rest) and wherever a
-// coordinate turns, at most three times the smaller slope. Scaling every duration by
-// c scales these by 1/c, which TimePath's last step relies on.
+// coordinate turns, at most `slope_bound` (Fritsch-Carlson: 3) times the smaller slope.
+// Scaling every duration by c scales these by 1/c, which TimePath's last step relies on.
 std::vector<Eigen::VectorXd> KnotVelocities(const std::vector<Eigen::VectorXd>& q,
-                                            const std::vector<double>& h) {
+                                            const std::vector<double>& h, double slope_bound = 3.0) {
   const std::size_t n = q.size();
   std::vector<Eigen::VectorXd> v(n, Eigen::VectorXd::Zero(q.front().size()));
   for (std::size_t k = 1; k + 1 < n; ++k) {
@@ -73,7 +76,7 @@ std::vector<Eigen::VectorXd> KnotVelocities(const std::vector<Eigen::VectorXd>& 
       const double d1 = (q[k + 1][j] - q[k][j]) / h[k];
       if (!(d0 * d1 > 0.0)) continue;
       const double parabola = (h[k] * d0 + h[k - 1] * d1) / (h[k - 1] + h[k]);
-      const double bound = 3.0 * std::min(std::abs(d0), std::abs(d1));
+      const double bound = slope_bound * std::min(std::abs(d0), std::abs(d1));
       v[k][j] = std::clamp(parabola, -bound, bound);
     }
   }
@@ -446,6 +449,79 @@ TimedPath TimePath(const std::vector<Eigen::VectorXd>& points, const CoordinateL
   return out;
 }
 
+TimedPath TimeAtPlanTimes(const std::vector<Eigen::VectorXd>& points, const std::vector<double>& times,
+                          const CoordinateLimits& limits, StretchReport* report) {
+  if (points.empty() || points.size() != times.size())
+    throw std::invalid_argument("TimeAtPlanTimes: one time per point, at least one point");
+  const Eigen::Index d = points.front().size();
+  if (limits.max_speed.size() != d || limits.max_acceleration.size() != d)
+    throw std::invalid_argument("TimeAtPlanTimes: one limit per coordinate");
+  if (!(limits.max_speed.minCoeff() > 0.0) || !(limits.max_acceleration.minCoeff() > 0.0))
+    throw std::invalid_argument("TimeAtPlanTimes: limits must be > 0");
+  // Knots: the points, those at the same time as the one before merged when they are
+  // the same point (a plan's step boundary repeats its waypoint).
+  std::vector<Eigen::VectorXd> q;
+  std::vector<double> h;  // the plan's interval durations, then the stretched ones
+  std::vector<std::size_t> knot_of_point;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (points[i].size() != d || !points[i].allFinite() || !std::isfinite(times[i]))
+      throw std::invalid_argument("TimeAtPlanTimes: bad point or time");
+    const double dt = i == 0 ? 0.0 : times[i] - times[i - 1];
+    if (i > 0 && !(dt >= -1e-12)) throw std::invalid_argument("TimeAtPlanTimes: times must not decrease");
+    const bool same = i > 0 && dt <= kSameTime && (points[i] - q.back()).cwiseAbs().maxCoeff() <= kSamePoint;
+    if (i == 0 || !same) {
+      if (i > 0) h.push_back(std::max(dt, kSameTime));  // a jump in no time: the stretch gives it one
+      q.push_back(points[i]);
+    }
+    knot_of_point.push_back(q.size() - 1);
+  }
+  const std::vector<double> planned = h;
+  const std::size_t pieces = h.size();
+  std::vector<Eigen::VectorXd> v = KnotVelocities(q, h, 1.0);
+  // Stretch each piece that breaks a limit, by half of how much it breaks it (at most
+  // 2x a pass), and let the knot velocities follow, until none breaks one by more than
+  // 1e-9: a piece's ends keep their speed while its middle slows, so a full step would
+  // overshoot the least stretch; half steps approach it from below.
+  bool within = pieces == 0;
+  for (int pass = 0; pass < kMaxStretchPasses && !within; ++pass) {
+    within = true;
+    for (std::size_t k = 0; k < pieces; ++k) {
+      const double ratio = LimitRatio(q, v, h, k, limits);
+      if (ratio > 1.0 + 1e-9) {
+        h[k] *= std::min(1.0 + 0.5 * (ratio - 1.0) + 1e-10, 2.0);
+        within = false;
+      }
+    }
+    v = KnotVelocities(q, h, 1.0);
+  }
+  StretchReport r;
+  r.intervals = static_cast<int>(pieces);
+  if (!within) {
+    // Not settled in the passes: one common scale over the rest makes the limits hold.
+    double worst = 0.0;
+    for (std::size_t k = 0; k < pieces; ++k) worst = std::max(worst, LimitRatio(q, v, h, k, limits));
+    if (worst > 1.0) {
+      for (double& hk : h) hk *= worst * (1.0 + 1e-12);
+      v = KnotVelocities(q, h, 1.0);
+      r.common_scale = worst;
+    }
+  }
+  for (std::size_t k = 0; k < pieces; ++k) {
+    if (h[k] > planned[k] * (1.0 + 1e-12)) {
+      ++r.stretched;
+      r.added_time += h[k] - planned[k];
+      r.largest_factor = std::max(r.largest_factor, h[k] / planned[k]);
+    }
+  }
+  if (report) *report = r;
+  std::vector<double> knot_times(q.size(), 0.0);
+  for (std::size_t k = 0; k < pieces; ++k) knot_times[k + 1] = knot_times[k] + h[k];
+  TimedPath out;
+  for (std::size_t i = 0; i < points.size(); ++i) out.point_times.push_back(knot_times[knot_of_point[i]]);
+  out.trajectory = Trajectory(std::move(knot_times), std::move(q), std::move(v));
+  return out;
+}
+
 // --- plans ------------------------------------------------------------------------
 
 std::vector<EndEffectorPose> EndEffectorPath(const Plan& plan) {
@@ -490,6 +566,12 @@ PlanTrajectory TimePlan(const Plan& plan, const EndEffectorLimits& limits,
                        " steps)");
     }
   }
+  for (std::size_t i = 1; i < plan.waypoints.size(); ++i) {
+    if (!(plan.waypoints[i].t >= plan.waypoints[i - 1].t)) {
+      ThrowInvalidData("waypoints[" + std::to_string(i) + "].t: " + Format("%.9g", plan.waypoints[i].t) +
+                       " s is before the previous waypoint's");
+    }
+  }
   const std::vector<EndEffectorPose> poses = EndEffectorPath(plan);
 
   std::vector<Eigen::VectorXd> points;
@@ -520,7 +602,8 @@ PlanTrajectory TimePlan(const Plan& plan, const EndEffectorLimits& limits,
         Eigen::Vector3d(limits.max_linear_acceleration, limits.max_linear_acceleration,
                         limits.max_angular_acceleration);
   }
-  TimedPath timed = TimePath(points, coordinate_limits);
+  for (const Waypoint& w : plan.waypoints) out.plan_times.push_back(w.t - plan.waypoints.front().t);
+  TimedPath timed = TimeAtPlanTimes(points, out.plan_times, coordinate_limits, &out.stretch);
   out.trajectory = std::move(timed.trajectory);
   out.waypoint_times = std::move(timed.point_times);
   out.ok = true;
@@ -547,6 +630,17 @@ std::vector<double> SampleTimes(double duration, double rate_hz) {
   return times;
 }
 
+double PlanTimeAt(const PlanTrajectory& timed, double t) {
+  const std::vector<double>& m = timed.waypoint_times;
+  const std::vector<double>& p = timed.plan_times;
+  if (m.empty() || m.size() != p.size()) return t;
+  if (t <= m.front()) return p.front();
+  if (t >= m.back()) return p.back();
+  const std::size_t k = static_cast<std::size_t>(std::upper_bound(m.begin(), m.end(), t) - m.begin());
+  const double u = (t - m[k - 1]) / (m[k] - m[k - 1]);  // m[k] > t >= m[k - 1]
+  return p[k - 1] + u * (p[k] - p[k - 1]);
+}
+
 std::vector<std::string> TrajectoryColumns(const PlanTrajectory& timed) {
   std::vector<std::string> columns{"time_s",      "x_m",         "y_m",         "phi_rad",
                                    "finger1_x_m", "finger1_y_m", "finger2_x_m", "finger2_y_m"};
@@ -555,6 +649,7 @@ std::vector<std::string> TrajectoryColumns(const PlanTrajectory& timed) {
   } else {
     columns.insert(columns.end(), {"x_m_s", "y_m_s", "phi_rad_s"});
   }
+  columns.push_back("plan_time_s");
   return columns;
 }
 
@@ -574,6 +669,7 @@ std::vector<double> TrajectoryRow(const PlanTrajectory& timed, double t) {
   // Joint angles are columns of their own; end-effector coordinates already are.
   if (timed.joint_space) row.insert(row.end(), q.data(), q.data() + q.size());
   row.insert(row.end(), q_dot.data(), q_dot.data() + q_dot.size());
+  row.push_back(PlanTimeAt(timed, t));
   return row;
 }
 
@@ -586,7 +682,8 @@ std::string TrajectoryCsv(const PlanTrajectory& timed, double rate_hz) {
   for (const double t : SampleTimes(timed.trajectory.duration(), rate_hz)) {
     const std::vector<double> row = TrajectoryRow(timed, t);
     csv << Format("%.6f", row[0]);
-    for (std::size_t c = 1; c < row.size(); ++c) csv << ',' << Format("%.9f", row[c]);
+    for (std::size_t c = 1; c + 1 < row.size(); ++c) csv << ',' << Format("%.9f", row[c]);
+    csv << ',' << Format("%.6f", row.back());
     csv << '\n';
   }
   return csv.str();

@@ -112,6 +112,12 @@ CYL=data/objects/cylinder.yaml
 expect 0 "" -- plan "$CYL" --delta 0.0505 --planner ompl:RRT --arm data/arms/dd_arm.yaml -o "$tmp/arm_plan.json"
 expect 0 "" -- verify "$tmp/arm_plan.json"
 expect 0 "" -- trajectory "$tmp/arm_plan.json" --arm data/arms/dd_arm.yaml -o "$tmp/arm_plan.csv"
+grep -q "intervals stretched for the arm's joint limits\|the plan's times, none stretched" "$tmp/out" \
+  || { echo "FAIL: trajectory --arm does not say what it stretched"; cat "$tmp/out"; failures=$((failures + 1)); }
+# The arm's trajectory replays: the fingers follow the arm's samples (docs/simulation.md).
+expect 0 "" -- simulate "$tmp/arm_plan.json" --trajectory "$tmp/arm_plan.csv" --noise none
+grep -q "along .*arm_plan.csv: 1/1 trials succeeded (100.0 %; open loop;" "$tmp/out" \
+  || { echo "FAIL: simulate --trajectory line"; cat "$tmp/out"; failures=$((failures + 1)); }
 expect 1 "" -- plan "$CYL" --delta 0.0505 --arm data/arms/dd_arm.yaml
 grep -q "not one the arm can execute" "$tmp/out" || { echo "FAIL: analytic plan --arm does not say why"; failures=$((failures + 1)); }
 expect 66 "no/such/arm.yaml" -- plan "$CYL" --delta 0.0505 --planner ompl:RRT --arm no/such/arm.yaml
@@ -143,6 +149,21 @@ expect 64 "mount-stiffness" -- simulate "$tmp/sim_plan.json" --mount-stiffness 0
 expect 64 "mount-rotation-stiffness" -- simulate "$tmp/sim_plan.json" --mount-rotation-stiffness -1
 expect 64 "mount-rotation-stiffness" -- simulate "$tmp/sim_plan.json" --mount-rotation-stiffness 1000
 expect 0 "" -- simulate "$tmp/sim_plan.json" --noise none --mount-stiffness 5000 --mount-rotation-stiffness 10
+# Open loop by default, guarded on request; every line says which. A trajectory file
+# of the plan (its own times: none stretched) replays as the plan does.
+expect 0 "" -- simulate "$tmp/sim_plan.json" --noise none
+grep -q "(100.0 %; open loop; noise none" "$tmp/out" || { echo "FAIL: simulate does not say open loop"; failures=$((failures + 1)); }
+expect 0 "" -- simulate "$tmp/sim_plan.json" --noise none --guarded --json
+grep -q '"replay":"guarded"' "$tmp/out" || { echo "FAIL: simulate --guarded --json"; failures=$((failures + 1)); }
+expect 0 "" -- trajectory "$tmp/sim_plan.json" -o "$tmp/sim_traj.csv"
+grep -q "the plan's times, none stretched" "$tmp/out" || { echo "FAIL: trajectory stretched a plan without limits"; failures=$((failures + 1)); }
+expect 0 "" -- simulate "$tmp/sim_plan.json" --trajectory "$tmp/sim_traj.csv" --noise none
+expect 66 "no/such/traj.csv" -- simulate "$tmp/sim_plan.json" --trajectory no/such/traj.csv
+printf 'time_s,finger1_x_m\n0,0\n' > "$tmp/bad_traj.csv"
+expect 65 "bad_traj.csv,plan_time_s" -- simulate "$tmp/sim_plan.json" --trajectory "$tmp/bad_traj.csv"
+expect 65 "sim_traj.csv,plan" -- simulate "$tmp/sim_foil.json" --trajectory "$tmp/sim_traj.csv" --noise none
+expect 64 "trajectory" -- simulate --suite data/benchmarks/table1.yaml --trajectory "$tmp/sim_traj.csv" -o "$tmp/x"
+expect 65 "max-speed" -- trajectory "$tmp/sim_plan.json" -o "$tmp/t.csv" --max-speed 0
 expect 64 "suite" -- simulate
 expect 66 "" -- simulate no/such/plan.json
 expect 65 "status" -- simulate "$tmp/none.json"

@@ -21,9 +21,11 @@ struct GoldenReplay {
   long long sim_steps;
 };
 
-void CheckReplay(const Plan& plan, const GoldenReplay& golden) {
-  const SimulationResult r = SimulatePlan(plan);
-  INFO(golden.name << ": state_hash " << r.state_hash << "u, sim_steps " << r.sim_steps << ", "
+void CheckReplay(const Plan& plan, const GoldenReplay& golden, ReplayGuards guards = ReplayGuards::kOpenLoop) {
+  SimulationSettings settings;
+  settings.guards = guards;
+  const SimulationResult r = SimulatePlan(plan, settings);
+  INFO(golden.name << " (" << ReplayGuardsName(guards) << "): state_hash " << r.state_hash << "u, sim_steps " << r.sim_steps << ", "
                    << (r.success ? "success" : r.message));
   CHECK(r.success);
   CHECK(r.state_hash == golden.state_hash);
@@ -31,17 +33,17 @@ void CheckReplay(const Plan& plan, const GoldenReplay& golden) {
 }
 
 TEST_CASE("Golden replays: noise-free replays of analytic plans end in the recorded state", "[golden]") {
-  CheckReplay(test::BundledPlan("cylinder", 0.0505, "rubber"), {"cylinder rubber pick", 14985345530652918174u, 15956});
-  CheckReplay(test::BundledPlan("water_bottle", 0.0405, "carpet"), {"water bottle carpet pick", 15770930387540909671u, 36212});
+  CheckReplay(test::BundledPlan("cylinder", 0.0505, "rubber"), {"cylinder rubber pick", 14985345530652918174u, 15956}, ReplayGuards::kGuarded);
+  CheckReplay(test::BundledPlan("water_bottle", 0.0405, "carpet"), {"water bottle carpet pick", 15770930387540909671u, 36212}, ReplayGuards::kGuarded);
   CheckReplay(test::BundledPlan("potato_chip_carton", 0.0605, "rubber", Task::kPlace),
-              {"potato chip carton rubber place", 17808684774098146428u, 23272});
+              {"potato chip carton rubber place", 17808684774098146428u, 23272}, ReplayGuards::kGuarded);
 }
 
 TEST_CASE("Golden replays: noise-free replays of checked-in OMPL plans end in the recorded state", "[golden]") {
   const std::string dir = std::string(TIPPICK_TEST_DATA_DIR) + "/plans/";
   CheckReplay(ReadPlanFile(dir + "beverage_container_masking_tape_pick_lift.json"),
-              {"KPIECE1 beverage container pick", 13804653819655194493u, 25243});
-  CheckReplay(ReadPlanFile(dir + "potato_chip_carton_mdf_place_swing.json"), {"potato chip carton place", 290076001653633172u, 105284});
+              {"KPIECE1 beverage container pick", 13804653819655194493u, 25243}, ReplayGuards::kGuarded);
+  CheckReplay(ReadPlanFile(dir + "potato_chip_carton_mdf_place_swing.json"), {"potato chip carton place", 290076001653633172u, 105284}, ReplayGuards::kGuarded);
 }
 
 }  // namespace

@@ -143,7 +143,7 @@ TEST_CASE("trials on several threads report exactly what one thread does", "[sim
   // Batches share one pool; each report is what RunTrials gives for that batch alone.
   std::vector<std::size_t> order;
   const std::vector<TrialsReport> batches = RunTrialBatches(
-      {TrialBatch{plan, 1, NoiseModel{}, 9, {}}, TrialBatch{plan, kTrials, PaperNoise(), kSeed, {}}}, 2,
+      {TrialBatch{plan, 1, NoiseModel{}, 9, {}, std::nullopt}, TrialBatch{plan, kTrials, PaperNoise(), kSeed, {}, std::nullopt}}, 2,
       [&](int done, int total, std::size_t batch) {
         CHECK(done == static_cast<int>(order.size()) + 1);
         CHECK(total == kTrials + 1);

@@ -55,12 +55,18 @@ hybrid::ModelOptions NoCornerClearance() {
 
 // Without the force guards (landing_max_turn 0) the plan's object slips out of the
 // grasp; with them it is picked, and the plan's wait shows in the simulated time.
-void RequireGuardNeeded(const Plan& plan, const SimulationSettings& settings) {
-  SimulationSettings unguarded = settings;
-  unguarded.landing_max_turn = 0.0;
-  const SimulationResult blind = SimulatePlan(plan, unguarded);
+// Open loop the plan fails, guarded it succeeds, waiting at a guard. Open loop is the
+// guarded replay with no turn to spend (landing_max_turn 0), state for state.
+void RequireGuardNeeded(const Plan& plan, SimulationSettings settings) {
+  settings.guards = ReplayGuards::kOpenLoop;
+  const SimulationResult blind = SimulatePlan(plan, settings);
   CHECK_FALSE(blind.success);
   CHECK(blind.reason == FailureReason::kSlippedOutOfGrasp);
+  SimulationSettings no_budget = settings;
+  no_budget.guards = ReplayGuards::kGuarded;
+  no_budget.landing_max_turn = 0.0;
+  CHECK(SimulatePlan(plan, no_budget).state_hash == blind.state_hash);
+  settings.guards = ReplayGuards::kGuarded;
   const SimulationResult guarded = SimulatePlan(plan, settings);
   RequireSuccess(guarded);
   CHECK(guarded.sim_time > settings.settle_time + plan.waypoints.back().t + settings.hold_time);
@@ -199,9 +205,7 @@ TEST_CASE("a regrasp lands finger 2 by a force guard: off by the pivot's slide, 
   sliding.fingers_turn = false;
   const Plan plan = BundledPlan("beverage_container", 0.059, "mdf");
   RequireGuardNeeded(plan, sliding);
-  SimulationSettings blind;
-  blind.landing_max_turn = 0.0;
-  RequireSuccess(SimulatePlan(plan, blind));
+  RequireSuccess(SimulatePlan(plan));  // fingers that turn, open loop
 }
 
 TEST_CASE("the lift waits for a listed finger that touches nothing: ompl:KPIECE1's container on masking tape",

@@ -13,7 +13,8 @@ namespace tippick {
 namespace {
 
 
-// Builds a plan by hand: only steps and finger positions matter for timing.
+// Builds a plan by hand: only steps, times and finger positions matter for timing.
+constexpr double kWaypointTime = 0.005;  // s from one waypoint to the next
 class PlanBuilder {
  public:
   explicit PlanBuilder(double delta) { plan_.delta = delta; }
@@ -26,8 +27,10 @@ class PlanBuilder {
     return static_cast<int>(plan_.steps.size()) - 1;
   }
 
+  // Waypoints `dt` s apart (fast: the limits stretch them).
   void Add(const Vec2& p_WF1, double phi) {
     Waypoint w;
+    w.t = plan_.waypoints.empty() ? 0.0 : plan_.waypoints.back().t + kWaypointTime;
     w.step = static_cast<int>(plan_.steps.size()) - 1;
     w.fingers = {p_WF1, p_WF1 + plan_.delta * Vec2(std::cos(phi), std::sin(phi))};
     plan_.waypoints.push_back(w);
@@ -85,6 +88,9 @@ DdArm TestArm() {
 }
 
 const Vec2 kPole(0.02, 0.0);
+
+// End-effector limits for the tests (EndEffectorLimits{} has none).
+const EndEffectorLimits kLimits{0.05, 0.2, 1.0, 4.0};
 
 // Approach, a tip about the pole (which is where the arm's base goes), a regrasp
 // about finger 1, then a lift that the arm can or cannot follow.
@@ -244,13 +250,13 @@ TEST_CASE("SampleTimes is the fixed rate plus the exact end", "[trajectory]") {
 
 TEST_CASE("a plan is timed in end-effector space without an arm", "[trajectory]") {
   const Plan plan = PickPlan(/*straight_lift=*/true);
-  const EndEffectorLimits limits;
+  const EndEffectorLimits limits = kLimits;
   const PlanTrajectory timed = TimePlan(plan, limits, std::nullopt);
   REQUIRE(timed.ok);
   CHECK_FALSE(timed.joint_space);
   CHECK(TrajectoryColumns(timed) ==
         std::vector<std::string>{"time_s", "x_m", "y_m", "phi_rad", "finger1_x_m", "finger1_y_m",
-                                 "finger2_x_m", "finger2_y_m", "x_m_s", "y_m_s", "phi_rad_s"});
+                                 "finger2_x_m", "finger2_y_m", "x_m_s", "y_m_s", "phi_rad_s", "plan_time_s"});
   CheckSampledLimits(timed, {"x_m", "y_m", "phi_rad"},
                      {limits.max_linear_speed, limits.max_linear_speed, limits.max_angular_speed},
                      {limits.max_linear_acceleration, limits.max_linear_acceleration,
@@ -276,12 +282,13 @@ TEST_CASE("a plan is timed in end-effector space without an arm", "[trajectory]"
 
 TEST_CASE("end-effector limits are the caller's", "[trajectory]") {
   const Plan plan = PickPlan(true);
-  EndEffectorLimits slow;
+  EndEffectorLimits slow = kLimits;
   slow.max_linear_speed = 0.01;
   slow.max_angular_speed = 0.2;
-  const double fast = TimePlan(plan, EndEffectorLimits{}, std::nullopt).trajectory.duration();
+  const double fast = TimePlan(plan, kLimits, std::nullopt).trajectory.duration();
   const PlanTrajectory timed = TimePlan(plan, slow, std::nullopt);
-  CHECK(timed.trajectory.duration() > 2 * fast);
+  CHECK(timed.trajectory.duration() > fast);
+  CHECK(timed.stretch.added_time == Approx(timed.trajectory.duration() - plan.waypoints.back().t));
   CheckSampledLimits(timed, {"x_m", "y_m", "phi_rad"}, {0.01, 0.01, 0.2}, {0.2, 0.2, 4.0});
 }
 
@@ -292,7 +299,8 @@ TEST_CASE("a plan the arm can follow is timed in joint space", "[trajectory]") {
   REQUIRE(timed.ok);
   REQUIRE(timed.joint_space);
   CHECK(timed.arm.p_WB == kPole);
-  CHECK(TrajectoryColumns(timed).back() == "theta2_rad_s");
+  CHECK(TrajectoryColumns(timed)[11] == "theta2_rad_s");
+  CHECK(TrajectoryColumns(timed).back() == "plan_time_s");
   CheckSampledLimits(timed, {"theta1_rad", "theta2_rad"}, {1.0, 1.5}, {4.0, 5.0});
 
   const std::vector<std::vector<double>> rows = Sample(timed, 100.0);
@@ -443,7 +451,7 @@ TEST_CASE("phi is unwrapped along the plan", "[trajectory]") {
   b.Step(StepKind::kApproach);
   b.Add(Vec2(0, 0.05), 3.0);
   b.Regrasp(0.6, 10);  // through +pi: atan2 jumps to -pi, the path must not
-  const PlanTrajectory timed = TimePlan(b.plan(), EndEffectorLimits{}, std::nullopt);
+  const PlanTrajectory timed = TimePlan(b.plan(), kLimits, std::nullopt);
   REQUIRE(timed.ok);
   CHECK(timed.trajectory.Position(timed.trajectory.duration())[2] == Approx(3.6));
   CHECK(timed.trajectory.PeakSpeed()[2] <= 1.0 + 1e-9);
@@ -456,7 +464,7 @@ TEST_CASE("the CSV is deterministic, with units in the header and no negative ze
   const std::string csv = TrajectoryCsv(timed, 100.0);
   CHECK(csv == TrajectoryCsv(TimePlan(PickPlan(false), EndEffectorLimits{}, TestArm()), 100.0));
   CHECK(csv.rfind("time_s,x_m,y_m,phi_rad,finger1_x_m,finger1_y_m,finger2_x_m,finger2_y_m,"
-                  "theta1_rad,theta2_rad,theta1_rad_s,theta2_rad_s\n0.000000,",
+                  "theta1_rad,theta2_rad,theta1_rad_s,theta2_rad_s,plan_time_s\n0.000000,",
                   0) == 0);
   CHECK(csv.find("-0.000000000,") == std::string::npos);
   CHECK(csv.find("-0.000000000\n") == std::string::npos);
@@ -464,6 +472,98 @@ TEST_CASE("the CSV is deterministic, with units in the header and no negative ze
   CHECK(body.find_first_not_of("0123456789.,-\n") == std::string::npos);  // no exponents, nan, inf
   const std::size_t lines = static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n'));
   CHECK(lines == 1 + SampleTimes(timed.trajectory.duration(), 100.0).size());
+}
+
+TEST_CASE("the plan's times are the time law: within the limits none is stretched", "[trajectory]") {
+  Plan plan = PickPlan(/*straight_lift=*/true);
+  for (Waypoint& w : plan.waypoints) w.t *= 40;  // 0.2 s a waypoint: well within the limits
+  const PlanTrajectory timed = TimePlan(plan, kLimits, std::nullopt);
+  const PlanTrajectory unlimited = TimePlan(PickPlan(true), EndEffectorLimits{}, std::nullopt);
+  CHECK(unlimited.stretch.stretched == 0);  // no arm, no limits given: the plan's times
+  CHECK(unlimited.waypoint_times.back() == PickPlan(true).waypoints.back().t);
+  REQUIRE(timed.ok);
+  CHECK(timed.stretch.stretched == 0);
+  CHECK(timed.stretch.added_time == 0.0);
+  CHECK(timed.stretch.intervals == static_cast<int>(plan.waypoints.size()) - 1);
+  REQUIRE(timed.waypoint_times.size() == plan.waypoints.size());
+  for (std::size_t i = 0; i < plan.waypoints.size(); ++i) {
+    REQUIRE(timed.waypoint_times[i] == plan.waypoints[i].t);  // to the bit
+    const std::vector<double> row = TrajectoryRow(timed, plan.waypoints[i].t);
+    REQUIRE(row[4] == Approx(plan.waypoints[i].fingers[0].x()).margin(1e-12));
+    REQUIRE(row[7] == Approx(plan.waypoints[i].fingers[1].y()).margin(1e-12));
+    REQUIRE(row.back() == plan.waypoints[i].t);  // plan_time_s
+  }
+  // A constant-speed stretch is the straight line at the plan's speed: the tip's phi
+  // turns at 0.025 rad per 0.2 s between its waypoints.
+  const double mid = 0.5 * (plan.waypoints[5].t + plan.waypoints[6].t);
+  CHECK(timed.trajectory.Velocity(mid)[2] == Approx(-0.5 / 20 / 0.2).epsilon(1e-9));
+}
+
+TEST_CASE("only an interval that breaks a limit is stretched, to the least that keeps it", "[trajectory]") {
+  // 1 mm per 0.1 s (0.01 m/s), but 5 mm in interval 5; limit 0.02 m/s. Interval 5's
+  // knot velocities stay 0.01 m/s (at most the smaller slope), so its cubic's speed
+  // peaks mid-way at 1.5 dq / h - (v0 + v1) / 4 = 0.02: h = 0.0075 / 0.025 = 0.3 s.
+  std::vector<Eigen::VectorXd> points;
+  std::vector<double> times;
+  double q = 0.0;
+  for (int k = 0; k <= 10; ++k) {
+    points.push_back(Eigen::VectorXd::Constant(1, q));
+    times.push_back(0.1 * k);
+    q += k == 5 ? 0.005 : 0.001;
+  }
+  const CoordinateLimits limits{Eigen::VectorXd::Constant(1, 0.02), Eigen::VectorXd::Constant(1, 1.0)};
+  StretchReport report;
+  const TimedPath timed = TimeAtPlanTimes(points, times, limits, &report);
+  const std::vector<double>& t = timed.point_times;
+  CHECK(report.intervals == 10);
+  CHECK(report.stretched == 1);
+  CHECK(report.common_scale == 0.0);
+  CHECK(t[6] - t[5] == Approx(0.3).epsilon(1e-6));
+  CHECK(report.added_time == Approx(0.2).epsilon(1e-5));
+  CHECK(report.largest_factor == Approx(3.0).epsilon(1e-5));
+  for (int k = 0; k < 10; ++k) {
+    if (k != 5) CHECK(t[k + 1] - t[k] == Approx(0.1).epsilon(1e-12));
+  }
+  CHECK(timed.trajectory.PeakSpeed()[0] <= 0.02 * (1 + 1e-8));
+  CHECK(timed.trajectory.PeakSpeed()[0] >= 0.02 * (1 - 1e-6));  // the least stretch: at the limit
+  CHECK_THROWS_AS(TimeAtPlanTimes(points, std::vector<double>(3, 0.0), limits), std::invalid_argument);
+  std::vector<double> back = times;
+  back[4] = 0.25;  // before waypoint 3
+  CHECK_THROWS_AS(TimeAtPlanTimes(points, back, limits), std::invalid_argument);
+}
+
+TEST_CASE("a trajectory CSV reads back as written; bad files are one-line errors naming the line", "[trajectory]") {
+  const PlanTrajectory timed = TimePlan(PickPlan(false), EndEffectorLimits{}, TestArm());
+  REQUIRE(timed.ok);
+  const std::string csv = TrajectoryCsv(timed, 100.0);
+  const TrajectorySamples samples = ParseTrajectoryCsv(csv, "t.csv");
+  const std::vector<double> times = SampleTimes(timed.trajectory.duration(), 100.0);
+  REQUIRE(samples.time.size() == times.size());
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const std::vector<double> row = TrajectoryRow(timed, times[i]);
+    REQUIRE(samples.time[i] == Approx(times[i]).margin(5e-7));
+    REQUIRE(samples.plan_time[i] == Approx(row.back()).margin(5e-7));
+    REQUIRE(samples.fingers[i][0].x() == Approx(row[4]).margin(5e-10));
+    REQUIRE(samples.fingers[i][1].y() == Approx(row[7]).margin(5e-10));
+  }
+  const auto error = [](const std::string& text) {
+    try {
+      ParseTrajectoryCsv(text, "t.csv");
+    } catch (const InputError& e) {
+      CHECK(e.kind() == InputErrorKind::kInvalidData);
+      CHECK(std::string(e.what()).find('\n') == std::string::npos);
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string header = "time_s,finger1_x_m,finger1_y_m,finger2_x_m,finger2_y_m,plan_time_s\n";
+  CHECK(error("time_s,finger1_x_m\n0,1\n").find("no column 'plan_time_s'") != std::string::npos);
+  CHECK(error(header + "0,0,0,0.05,0,0\n0.01,0,0,0.05\n").find("t.csv: line 3: 4 values") == 0);
+  CHECK(error(header + "0,0,0,0.05,0,0\n0.01,0,x,0.05,0,0.01\n").find("line 3: 'x' is not a finite number") != std::string::npos);
+  CHECK(error(header + "0,0,0,0.05,0,0\n0,0,0,0.05,0,0\n").find("line 3: time_s must start at 0 and increase") != std::string::npos);
+  CHECK(error(header + "0,0,0,0.05,0,0.5\n0.01,0,0,0.05,0,0.4\n").find("plan_time_s must not decrease") != std::string::npos);
+  CHECK(error(header).find("no samples") != std::string::npos);
+  CHECK(error("").find("empty") != std::string::npos);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -69,6 +70,7 @@ struct TrialsReport {
   int successes = 0;
   std::vector<TrialFailure> failures;      ///< in trial order
   std::vector<std::uint64_t> state_hashes;  ///< every trial's SimulationResult::state_hash, in trial order
+  ReplayGuards guards = ReplayGuards::kOpenLoop;  ///< how the trials were replayed
 };
 
 /// The worker threads that run `jobs` trials when `threads` are asked for: 0 means one
@@ -88,13 +90,15 @@ TrialsReport RunTrials(const Plan& plan, int trials, const NoiseModel& noise, st
                        const std::function<void(int, int)>& progress = nullptr, int threads = 0);
 
 /// One batch of RunTrialBatches: `trials` replays of `plan`, trial k perturbed by
-/// SampleNoise(noise, seed, k), as RunTrials.
+/// SampleNoise(noise, seed, k), as RunTrials; of `trajectory` (SimulateTrajectory) when
+/// one is given.
 struct TrialBatch {
   Plan plan;
   int trials = 0;
   NoiseModel noise;
   std::uint64_t seed = 0;
   SimulationSettings settings;
+  std::optional<TrajectorySamples> trajectory;
 };
 
 /// Runs the trials of several batches (e.g. every case of a suite) on one pool of
@@ -106,8 +110,8 @@ std::vector<TrialsReport> RunTrialBatches(
     const std::vector<TrialBatch>& batches, int threads = 0,
     const std::function<void(int, int, std::size_t)>& progress = nullptr);
 
-/// The report as one JSON object: {"trials", "successes", "failures": [{"trial",
-/// "reason", "t", "message"}]}.
+/// The report as one JSON object: {"trials", "successes", "replay": "open loop" or
+/// "guarded", "failures": [{"trial", "reason", "t", "message"}]}.
 std::string TrialsJson(const TrialsReport& report);
 
 }  // namespace tippick

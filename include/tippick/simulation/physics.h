@@ -9,6 +9,7 @@
 
 #include "tippick/planning/plan.h"
 #include "tippick/simulation/physics_scene.h"
+#include "tippick/trajectory/trajectory.h"
 #include "tippick/types.h"
 
 namespace tippick {
@@ -65,6 +66,9 @@ struct SimulationSample {
   ContactReport contacts;           ///< forces on the object
 };
 
+/// "open loop" or "guarded": how reports name a replay's ReplayGuards.
+const char* ReplayGuardsName(ReplayGuards guards);
+
 /// Replays a solved plan: the object starts at the first waypoint's pose, the fingers
 /// follow the waypoints' finger positions (each finger centre displaced by the finger
 /// radius along its contact's outward normal, so that the finger's surface touches the
@@ -77,6 +81,18 @@ struct SimulationSample {
 SimulationResult SimulatePlan(const Plan& plan, const SimulationSettings& settings = {},
                               const PhysicalPerturbation& perturbation = {},
                               std::vector<SimulationSample>* trace = nullptr);
+
+/// Replays a trajectory of `plan` (tippick trajectory's CSV, ReadTrajectoryCsv): the
+/// fingers follow its samples, linearly between them at time_s x settings.time_scale,
+/// each moved from the plan's point finger to its centre as SimulatePlan moves it (at the
+/// sample's plan_time_s); the plan gives the object, friction, gravity and what is
+/// checked, at plan_time_s. A trajectory of the plan at its own times replays as
+/// SimulatePlan does. Throws InputError(kInvalidData) as SimulatePlan, and for a
+/// trajectory without samples or whose plan times run past the plan's.
+SimulationResult SimulateTrajectory(const Plan& plan, const TrajectorySamples& trajectory,
+                                    const SimulationSettings& settings = {},
+                                    const PhysicalPerturbation& perturbation = {},
+                                    std::vector<SimulationSample>* trace = nullptr);
 
 /// Where the guarded approach puts the fingers under a placement error
 /// (PhysicalPerturbation::finger_offset): finger 1 lands `offset` away along its face,

@@ -24,6 +24,14 @@ enum class FingerDrive {
                    ///< velocity (a real arm's compliant end-effector; mount_* settings)
 };
 
+/// Whether a replay runs the guards of a reactive execution, which an open-loop arm
+/// following its trajectory does not have (docs/simulation.md, "Open loop and guarded").
+enum class ReplayGuards {
+  kOpenLoop,  ///< the fingers follow the motion and nothing else
+  kGuarded,   ///< a regrasp's landing of finger 2 waits until it presses, the lift's start
+              ///< until a listed finger touches (landing_* settings)
+};
+
 /// Solver, contact and model settings. The defaults are the calibrated ones
 /// (docs/simulation.md gives the measurements behind each).
 struct SimulationSettings {
@@ -63,10 +71,11 @@ struct SimulationSettings {
   double grasp_slip_limit = 0.003;     ///< replay: object drift in the finger frame that fails, m
   double track_limit = 0.010;          ///< replay: object off its planned pose by this fails, m
   double min_final_height = 0.005;     ///< replay: lowest vertex above ground after a pick, m
-  double landing_force = 0.3;          ///< replay: a regrasp's landing of finger 2 waits until it presses this hard, N
+  ReplayGuards guards = ReplayGuards::kOpenLoop;  ///< replay: open loop, or with the guarded waits below
+  double landing_force = 0.3;          ///< replay, guarded: a regrasp's landing of finger 2 waits until it presses this hard, N
                                        ///< (the lift's start waits for a listed finger touching nothing to touch)
-  double landing_turn_rate = 0.1;      ///< replay: meanwhile the finger turns on about the other at this rate, rad/s
-  double landing_max_turn = 0.05;      ///< replay: by at most this much, rad (then the plan goes on; 0: no guards)
+  double landing_turn_rate = 0.1;      ///< replay, guarded: meanwhile the finger turns on about the other at this rate, rad/s
+  double landing_max_turn = 0.05;      ///< replay, guarded: by at most this much, rad (then the plan goes on; 0: no guards)
 };
 
 /// The object of a scene: polygon (body frame, CCW or CW), CoM, mass, initial pose.

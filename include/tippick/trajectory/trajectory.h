@@ -3,6 +3,8 @@
 /// coordinates, or in the joint angles of the direct-drive arm (kinematics/dd_arm.h).
 
 #include <Eigen/Core>
+#include <array>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -48,7 +50,8 @@ class Trajectory {
   std::vector<Eigen::VectorXd> velocities_;
 };
 
-/// Speed and acceleration limits per coordinate, each finite and > 0.
+/// Speed and acceleration limits per coordinate, each > 0 (TimePath: also finite;
+/// TimeAtPlanTimes: infinity is no limit).
 struct CoordinateLimits {
   Eigen::VectorXd max_speed;
   Eigen::VectorXd max_acceleration;
@@ -69,12 +72,35 @@ struct TimedPath {
 /// Throws std::invalid_argument on empty input, mixed sizes or bad limits.
 TimedPath TimePath(const std::vector<Eigen::VectorXd>& points, const CoordinateLimits& limits);
 
-/// Limits of finger 1's x, y and of phi when no arm is given.
+/// What TimeAtPlanTimes did to the given times.
+struct StretchReport {
+  int intervals = 0;            ///< pieces of the motion (waypoint intervals, repeats merged)
+  int stretched = 0;            ///< of them, made longer to keep the limits
+  double added_time = 0.0;      ///< s, the motion's duration minus the plan's
+  double largest_factor = 1.0;  ///< the most an interval was stretched, x its planned duration
+  double common_scale = 0.0;    ///< > 0: the per-interval stretch did not settle and every
+                                ///< interval was then scaled by this as well
+};
+
+/// Times the path through `points` at the given `times` (the time law; non-decreasing):
+/// the C1 cubic through every point at its time, each coordinate monotone between two
+/// points, its knot velocities at most the smaller of the two neighbouring slopes (so no
+/// point is reached faster than its interval's mean speed), at rest at both ends. Only an
+/// interval on which some coordinate breaks its speed or acceleration limit is stretched,
+/// by how much it breaks it, until none does; `report` says which and by how much.
+/// Points at the same time and place are one knot. Throws std::invalid_argument on
+/// empty or mismatched input or decreasing times.
+TimedPath TimeAtPlanTimes(const std::vector<Eigen::VectorXd>& points, const std::vector<double>& times,
+                          const CoordinateLimits& limits, StretchReport* report = nullptr);
+
+/// Limits of finger 1's x, y and of phi when no arm is given. By default none: without
+/// an arm the end-effector follows the plan's own times.
 struct EndEffectorLimits {
-  double max_linear_speed = 0.05;         ///< m/s, x and y each
-  double max_linear_acceleration = 0.2;   ///< m/s^2, x and y each
-  double max_angular_speed = 1.0;         ///< rad/s, phi
-  double max_angular_acceleration = 4.0;  ///< rad/s^2, phi
+  double max_linear_speed = kNoLimit;          ///< m/s, x and y each
+  double max_linear_acceleration = kNoLimit;   ///< m/s^2, x and y each
+  double max_angular_speed = kNoLimit;         ///< rad/s, phi
+  double max_angular_acceleration = kNoLimit;  ///< rad/s^2, phi
+  static constexpr double kNoLimit = std::numeric_limits<double>::infinity();
 };
 
 /// End-effector pose at each waypoint: finger 1 and the angle of finger1 -> finger2,
@@ -92,11 +118,18 @@ struct PlanTrajectory {
   double delta = 0.0;        ///< finger distance, m
   Trajectory trajectory;
   std::vector<double> waypoint_times;  ///< s, when the motion passes each plan waypoint
+  std::vector<double> plan_times;      ///< s, the plan's own time of each waypoint (from its first)
+  StretchReport stretch;               ///< the intervals the limits made longer
 };
+
+/// The plan's time at motion time t: piecewise linear between the waypoints' motion
+/// times and their plan times (t itself where nothing was stretched).
+double PlanTimeAt(const PlanTrajectory& timed, double t);
 
 /// Times a solved plan: in joint space under the arm's joint limits when `arm` is
 /// given (its base placed first), else in (x, y, phi) under `limits`. The plan's own
-/// waypoint times are ignored. Outcomes (plan not solved, waypoint out of reach or
+/// waypoint times are the time law (TimeAtPlanTimes): only intervals that would break
+/// a limit are stretched, and `stretch` says so. Outcomes (plan not solved, waypoint out of reach or
 /// beyond a joint limit) are values; a malformed plan throws InputError.
 PlanTrajectory TimePlan(const Plan& plan, const EndEffectorLimits& limits,
                         const std::optional<DdArm>& arm);
@@ -107,7 +140,8 @@ std::vector<double> SampleTimes(double duration, double rate_hz);
 
 /// CSV column names, units in the names: time_s, x_m, y_m, phi_rad, finger1_x_m,
 /// finger1_y_m, finger2_x_m, finger2_y_m, then theta1_rad, theta2_rad, theta1_rad_s,
-/// theta2_rad_s in joint space, or x_m_s, y_m_s, phi_rad_s without an arm.
+/// theta2_rad_s in joint space, or x_m_s, y_m_s, phi_rad_s without an arm, and last
+/// plan_time_s (PlanTimeAt).
 std::vector<std::string> TrajectoryColumns(const PlanTrajectory& timed);
 
 /// One sample at time t, in TrajectoryColumns' order.
@@ -119,5 +153,20 @@ std::string TrajectoryCsv(const PlanTrajectory& timed, double rate_hz);
 
 /// Writes TrajectoryCsv to a file; throws InputError(kUnreadable) when it cannot.
 void WriteTrajectoryCsv(const PlanTrajectory& timed, double rate_hz, const std::string& path);
+
+/// A trajectory as read back from its CSV: what the fingers do, sample by sample.
+struct TrajectorySamples {
+  std::vector<double> time;                    ///< s, time_s: strictly increasing from 0
+  std::vector<double> plan_time;               ///< s, plan_time_s: non-decreasing
+  std::vector<std::array<Vec2, 2>> fingers;    ///< finger1 and finger2 columns, m
+};
+
+/// The samples of TrajectoryCsv text (`name` for messages); throws
+/// InputError(kInvalidData) naming the line for a missing column, a bad number, a row
+/// of the wrong length or times that do not increase.
+TrajectorySamples ParseTrajectoryCsv(const std::string& text, const std::string& name);
+
+/// ParseTrajectoryCsv of a file; InputError(kUnreadable) when it cannot be read.
+TrajectorySamples ReadTrajectoryCsv(const std::string& path);
 
 }  // namespace tippick
