@@ -445,8 +445,9 @@ class Procedure {
     if (!StandsOff() || rec_.holder >= 0) return;
     const double m0 = holder == 1 ? -INFINITY : HolderMargin(0, pose_);
     const double m1 = holder == 0 ? -INFINITY : HolderMargin(1, pose_);
-    if (!(std::max(m0, m1) >= -kMarginTol)) return;
-    holder = m1 > m0 ? 1 : 0;
+    const std::optional<int> chosen = StandoffHolder(m0, m1);
+    if (!chosen) return;
+    holder = *chosen;
     if (const std::optional<double> turn = IdleTurn(holder, pose_)) {
       rec_.holder = holder;
       TurnIdle(*turn);

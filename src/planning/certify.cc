@@ -1,5 +1,6 @@
 #include "planning/certify.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "planning/quasistatic.h"
@@ -25,6 +26,11 @@ double OneFingerMargin(const std::vector<Contact>& ground, const Contact& finger
   std::vector<Contact> contacts = ground;
   contacts.push_back(finger);
   return CheckEquilibrium(contacts, mass, com_W, g).margin;
+}
+
+std::optional<int> StandoffHolder(double margin1, double margin2) {
+  if (!(std::max(margin1, margin2) >= -kMarginTol)) return std::nullopt;
+  return margin2 > margin1 ? 1 : 0;
 }
 
 std::optional<Handover> FindHandover(const std::function<bool(double)>& old_holds,

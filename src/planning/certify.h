@@ -26,6 +26,11 @@ bool PushesWithGravity(const std::vector<Contact>& ground, const Contact& finger
 double OneFingerMargin(const std::vector<Contact>& ground, const Contact& finger, double mass, const Vec2& com_W,
                        double g);
 
+/// While the object tips with both fingers on it, the finger that goes on holding it
+/// while the other stands off (0: finger 1, 1: finger 2): the one whose hold with the
+/// ground alone has the larger margin (m), finger 1 on a tie; none when neither holds.
+std::optional<int> StandoffHolder(double margin1, double margin2);
+
 /// Where one hold hands over to the other within a turn: the holder lets go at turn
 /// `off` and the other takes over at `on` (rad, from the turn's start).
 struct Handover {

@@ -93,8 +93,9 @@ void Model::Impl::StandOff(Trace* trace, const State& s, const State& next, cons
   const Vec3 pose = Pose(s), next_pose = Pose(next);
   const double m0 = std::min(HolderMargin(f, 0, pose), HolderMargin(f, 0, next_pose));
   const double m1 = std::min(HolderMargin(f, 1, pose), HolderMargin(f, 1, next_pose));
-  if (!(std::max(m0, m1) >= -kMarginTol)) return;
-  const int holder = m1 > m0 ? 1 : 0;
+  const std::optional<int> chosen = StandoffHolder(m0, m1);
+  if (!chosen) return;
+  const int holder = *chosen;
   const std::optional<double>& turn = turns[static_cast<std::size_t>(holder)];
   if (!turn) return;
   const int steps = TurnSteps(0.0, *turn);

@@ -130,6 +130,15 @@ TEST_CASE("FindHandover: bands that overlap switch in the middle, bands that mee
   CHECK_FALSE(FindHandover([](double t) { return t <= 0.2; }, [](double t) { return t >= 0.3; }, 0.5));
 }
 
+TEST_CASE("StandoffHolder: the finger whose hold has the larger margin, none when neither holds",
+          "[quasistatic]") {
+  CHECK(quasistatic::StandoffHolder(0.002, 0.001) == 0);
+  CHECK(quasistatic::StandoffHolder(0.001, 0.002) == 1);
+  CHECK(quasistatic::StandoffHolder(0.001, 0.001) == 0);  // a tie: finger 1 holds
+  CHECK(quasistatic::StandoffHolder(-INFINITY, 0.0) == 1);
+  CHECK_FALSE(quasistatic::StandoffHolder(-0.001, -INFINITY));
+}
+
 TEST_CASE("StartEdges: the rest edge alone, else the bottom first and the rest by stability", "[quasistatic]") {
   // A box standing 0.04 x 0.1: four stable edges; its bottom (edge 0, along +x) first,
   // then the two long sides (margin 0.05) before the top (margin 0.02).
