@@ -39,7 +39,25 @@ include(GNUInstallDirs)
 set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_FULL_LIBDIR}")
 
 # --- the library ---------------------------------------------------------------
-add_library(tippick SHARED
+# One object library per module (docs/design.md, "Modules"), each given only the
+# third-party libraries its row names, all linked into the one shared library.
+# tests/tools/layering_test.py checks the includes between modules.
+function(tippick_module name)
+  add_library(tippick_${name} OBJECT ${ARGN})
+  target_include_directories(tippick_${name}
+    PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_compile_definitions(tippick_${name} PRIVATE
+    TIPPICK_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    TIPPICK_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/tippick")
+  set_target_properties(tippick_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  if(TIPPICK_FUZZ)
+    target_compile_options(tippick_${name} PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+  endif()
+  set(TIPPICK_MODULES ${TIPPICK_MODULES} tippick_${name} PARENT_SCOPE)
+endfunction()
+
+tippick_module(geometry
   src/geometry/polygon.cc
   src/geometry/mesh_reader.cc
   src/geometry/mesh_text.cc
@@ -48,13 +66,24 @@ add_library(tippick SHARED
   src/geometry/mesh_stl.cc
   src/geometry/mesh_ply.cc
   src/geometry/mesh_projection.cc
+  src/geometry/mesh_silhouette.cc
   src/geometry/convex_partition.cc
+)
+target_link_libraries(tippick_geometry PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)
+tippick_module(mechanics
   src/mechanics/contact.cc
   src/mechanics/equilibrium.cc
   src/mechanics/equilibrium_lp.cc
   src/mechanics/grip_force.cc
   src/mechanics/closure.cc
   src/mechanics/antipodal.cc
+)
+target_link_libraries(tippick_mechanics PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)
+tippick_module(kinematics
+  src/kinematics/dd_arm.cc
+)
+target_link_libraries(tippick_kinematics PUBLIC Eigen3::Eigen)
+tippick_module(planning
   src/planning/plan.cc
   src/planning/robustness.cc
   src/planning/grasp_geometry.cc
@@ -75,9 +104,23 @@ add_library(tippick SHARED
   src/planning/hybrid_operations.cc
   src/planning/ompl_hybrid.cc
   src/planning/ompl_benchmark.cc
-  src/kinematics/dd_arm.cc
+  src/planning/planner_name.cc
+)
+target_link_libraries(tippick_planning PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL fcl)
+tippick_module(trajectory
   src/trajectory/trajectory.cc
   src/trajectory/trajectory_file.cc
+)
+target_link_libraries(tippick_trajectory PUBLIC Eigen3::Eigen)
+tippick_module(simulation
+  src/simulation/mjcf_builder.cc
+  src/simulation/physics_scene.cc
+  src/simulation/finger_paths.cc
+  src/simulation/physics.cc
+  src/simulation/monte_carlo.cc
+)
+target_link_libraries(tippick_simulation PUBLIC Eigen3::Eigen PRIVATE mujoco::mujoco nlohmann_json::nlohmann_json Threads::Threads)
+tippick_module(io
   src/io/yaml_field.cc
   src/io/object_file.cc
   src/io/plan_file.cc
@@ -85,26 +128,24 @@ add_library(tippick SHARED
   src/io/scene_file.cc
   src/io/bench_suite_file.cc
   src/io/svg_render.cc
-  src/simulation/mjcf_builder.cc
-  src/simulation/physics_scene.cc
-  src/simulation/finger_paths.cc
-  src/simulation/physics.cc
-  src/simulation/monte_carlo.cc
   src/io/simulation_report.cc
 )
+target_link_libraries(tippick_io PUBLIC Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+target_include_directories(tippick_geometry PRIVATE ${POLYCLIPPING_INCLUDE_DIR})
+target_include_directories(tippick_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+
+add_library(tippick SHARED)
+foreach(module ${TIPPICK_MODULES})
+  target_sources(tippick PRIVATE $<TARGET_OBJECTS:${module}>)
+endforeach()
 add_library(tippick::tippick ALIAS tippick)
 target_include_directories(tippick
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${POLYCLIPPING_INCLUDE_DIR})
-target_include_directories(tippick SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(tippick
   PUBLIC Eigen3::Eigen
   PRIVATE CGAL::CGAL yaml-cpp nlohmann_json::nlohmann_json ${POLYCLIPPING_LIBRARY} fcl ${TIPPICK_OMPL_LIBRARY} mujoco::mujoco
           Threads::Threads)
-target_compile_definitions(tippick PRIVATE
-  TIPPICK_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  TIPPICK_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/tippick")
 set_target_properties(tippick PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 function(tippick_warnings target)
@@ -113,7 +154,9 @@ function(tippick_warnings target)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
 endfunction()
-tippick_warnings(tippick)
+foreach(module ${TIPPICK_MODULES})
+  tippick_warnings(${module})
+endforeach()
 
 if(TIPPICK_FUZZ)
   foreach(harness fuzz_mesh fuzz_object)
@@ -124,7 +167,6 @@ if(TIPPICK_FUZZ)
     target_compile_options(${harness} PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_options(${harness} PRIVATE -fsanitize=fuzzer,address,undefined)
   endforeach()
-  target_compile_options(tippick PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
   return()
 endif()
 
@@ -207,6 +249,8 @@ if(TIPPICK_BUILD_TESTS)
     TIPPICK_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   tippick_warnings(tippick_tests)
   add_test(NAME unit COMMAND tippick_tests)
+  add_test(NAME layering COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/tools/layering_test.py
+           ${CMAKE_CURRENT_SOURCE_DIR})
   if(TIPPICK_BUILD_APPS)
     add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/cli_test.sh
              $<TARGET_FILE:tippick_cli> ${CMAKE_CURRENT_SOURCE_DIR})

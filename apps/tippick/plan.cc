@@ -65,17 +65,15 @@ void CheckCoefficient(const std::optional<double>& mu, const char* flag) {
 
 int RunPlan(const PlanOptions& o) {
   if (o.list_planners) {
-    std::cout << "analytic\n";
-    for (const std::string& name : OmplPlannerNames()) std::cout << "ompl:" << name << '\n';
+    std::cout << PlannerName{}.ToString() << '\n';
+    for (const std::string& name : OmplPlannerNames()) std::cout << PlannerName{name}.ToString() << '\n';
     return kExitOk;
   }
   if (o.object_path.empty()) throw CLI::RequiredError("OBJECT");
-  const bool analytic = o.planner == "analytic";
-  const std::string ompl_name = o.planner.rfind("ompl:", 0) == 0 ? o.planner.substr(5) : "";
-  const std::vector<std::string>& names = OmplPlannerNames();
-  if (!analytic && std::find(names.begin(), names.end(), ompl_name) == names.end()) {
-    throw CLI::ValidationError("--planner", "unknown planner '" + o.planner + "' (see --list-planners)");
-  }
+  const std::optional<PlannerName> planner = ParsePlannerName(o.planner);
+  if (!planner) throw CLI::ValidationError("--planner", "unknown planner '" + o.planner + "' (see --list-planners)");
+  const bool analytic = planner->analytic();
+  const std::string& ompl_name = planner->ompl;
   if (!(std::isfinite(o.time_limit) && o.time_limit > 0.0)) {
     throw CLI::ValidationError("--time", "must be a number of seconds > 0");
   }

@@ -149,13 +149,14 @@ std::vector<std::optional<PaperRow>> PaperRows(const BenchSuite& suite, const st
 }
 
 Plan PlanCase(const PlanningProblem& problem, const std::string& planner, std::uint64_t seed, bool allow_squeeze) {
-  if (planner == "analytic") {
+  const std::optional<PlannerName> name = ParsePlannerName(planner);  // checked when read
+  if (!name || name->analytic()) {
     AnalyticPlannerOptions options;
     options.allow_squeeze = allow_squeeze;
     return PlanAnalytic(problem, options);
   }
   OmplPlannerOptions options;
-  options.planner = planner.substr(5);
+  options.planner = name->ompl;
   options.seed = seed;
   return PlanOmpl(problem, options);
 }
@@ -315,9 +316,7 @@ int RunSimulate(const SimulateOptions& o) {
   if (!o.trajectory.empty() && o.plan.empty())
     throw CLI::ValidationError("--trajectory", "needs the plan it was made from (PLAN), not --suite");
   if (o.max_grip_force && !(*o.max_grip_force > 0.0)) throw CLI::ValidationError("--max-grip-force", "must be > 0 N");
-  const std::vector<std::string>& names = OmplPlannerNames();
-  if (o.planner != "analytic" &&
-      !(o.planner.rfind("ompl:", 0) == 0 && std::find(names.begin(), names.end(), o.planner.substr(5)) != names.end())) {
+  if (!ParsePlannerName(o.planner)) {
     throw CLI::ValidationError("--planner", "unknown planner '" + o.planner + "' (see tippick plan --list-planners)");
   }
   const NoiseModel noise = ParseNoiseSpec(o.noise);

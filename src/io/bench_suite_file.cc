@@ -86,13 +86,10 @@ BenchSuite ParseSuite(const std::string& text, const std::string& path) {
 
   const Field planners = top.Required("planners");
   if (!planners.node().IsSequence() || planners.node().size() == 0) planners.Fail("expected a non-empty list");
-  const std::vector<std::string>& names = OmplPlannerNames();
   for (std::size_t i = 0; i < planners.node().size(); ++i) {
     const Field p = planners.Item(i);
     const std::string name = p.Text();
-    const bool known = name == "analytic" || (name.rfind("ompl:", 0) == 0 &&
-                                             std::find(names.begin(), names.end(), name.substr(5)) != names.end());
-    if (!known) p.Fail("unknown planner '" + name + "' (see tippick plan --list-planners)");
+    if (!ParsePlannerName(name)) p.Fail("unknown planner '" + name + "' (see tippick plan --list-planners)");
     if (std::find(suite.planners.begin(), suite.planners.end(), name) != suite.planners.end()) {
       p.Fail("planner '" + name + "' is listed twice");
     }

@@ -22,6 +22,7 @@
 #include "planning/roll_ahead.h"
 #include "planning/start_edges.h"
 #include "tippick/mechanics/antipodal.h"
+#include "tippick/planning/ompl_planner.h"
 #include "tippick/planning/robustness.h"
 
 namespace tippick {
@@ -175,7 +176,7 @@ class Search {
  public:
   Search(const PlanningProblem& problem, const AnalyticPlannerOptions& options)
       : problem_(problem), options_(options), poly_(problem.object.polygon), n_(poly_.size()),
-        world_(problem.scene), plan_(PlanSkeleton(problem, "analytic", 0)),
+        world_(problem.scene), plan_(PlanSkeleton(problem, PlannerName{}.ToString(), 0)),
         pairs_(FindAntipodalPairs(poly_, problem.gripper.delta, problem.mu_finger)) {}
 
   Plan Run(AnalyticPlanInfo* info);

@@ -93,13 +93,13 @@ std::vector<BenchPlannerResult> RunBenchmark(const std::string& experiment, cons
   std::map<const ob::Planner*, std::string> names;  // ours: "analytic", "ompl:RRT"
   for (std::size_t i = 0; i < planners.size(); ++i) {
     const std::string& name = planners[i];
+    const std::optional<PlannerName> planner = ParsePlannerName(name);
+    if (!planner) ThrowInvalidData("benchmark: unknown planner '" + name + "'");
     ob::PlannerPtr p;
-    if (name == "analytic") {
+    if (planner->analytic()) {
       p = std::make_shared<AnalyticPlanner>(ss.getSpaceInformation(), problem);
-    } else if (name.rfind("ompl:", 0) == 0) {
-      p = setup.MakePlanner(name.substr(5), settings.seed + kPlannerSeedStride * (i + 1));
     } else {
-      ThrowInvalidData("benchmark: unknown planner '" + name + "'");
+      p = setup.MakePlanner(planner->ompl, settings.seed + kPlannerSeedStride * (i + 1));
     }
     names[p.get()] = name;
     bench.addPlanner(p);

@@ -575,7 +575,7 @@ Plan PlanOmpl(const PlanningProblem& problem, const OmplPlannerOptions& options,
     ThrowInvalidData("the time limit must be a finite number of seconds > 0");
   }
   omplx::HybridSetup setup(problem, options.model, options.seed);
-  Plan plan = setup.BlankPlan("ompl:" + options.planner, options.seed);
+  Plan plan = setup.BlankPlan(PlannerName{options.planner}.ToString(), options.seed);
   auto finish = [&](Plan& p) {
     p.planning_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
     return p;
@@ -603,7 +603,7 @@ Plan PlanOmpl(const PlanningProblem& problem, const OmplPlannerOptions& options,
   if (info) info->search_time_s = search_time;
   if (!ss.haveExactSolutionPath()) {
     plan.status = PlanStatus::kTimeout;
-    plan.reason = "ompl:" + options.planner + " found no pick in " + omplx::Num(options.time_limit) + " s";
+    plan.reason = PlannerName{options.planner}.ToString() + " found no pick in " + omplx::Num(options.time_limit) + " s";
     if (problem.arm) {
       plan.reason += " within the arm's reach (" + std::to_string(setup.grasped_start_count()) +
                      " grasps the arm can make on the resting object)";

@@ -167,8 +167,8 @@ TEST_CASE("OMPL: a PDST path joined at near-equal states is still written as a v
   problem.rest_edge = spool.rest_edge.value_or(-1);
   OmplPlannerOptions options = Options("PDST", 1);
   options.model.swing_clearance = 0.0;
-  // Since session 11's tip increments this search takes 19 s of one core here; the
-  // limit is a budget (the search stops at its first plan), so it leaves room for a
+  // This search takes about 19 s of one core here (the tip increments allow for the
+  // idle finger's standoff); the limit is a budget (the search stops at its first plan), so it leaves room for a
   // slower or busier machine.
   options.time_limit = 90.0;
   const Plan plan = PlanOmpl(problem, options);

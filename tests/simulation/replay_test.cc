@@ -259,7 +259,7 @@ TEST_CASE("a finger the plan leaves on a face without force touches it in the re
   // ompl:PDST's place of the chip carton on MDF (seed 4, searched without the swings'
   // corner clearance) ends with a regrasp that swings finger 2 round the carton onto a
   // face, where the release step starts with finger 2 on the face and no contact
-  // listed. (Until session 11 it was seed 1's plan, a swing of about 280 degrees.) Replayed from the last waypoints of that swing on (the carton
+  // listed. Replayed from the last waypoints of that swing on (the carton
   // at rest, finger 1 on it): without a displacement there, the finger's centre would
   // sit on the face, its surface a radius inside, and push the carton along the ground.
   const Plan full = OmplPlan("PDST", "potato_chip_carton", 0.0605, "mdf", Task::kPlace, NoCornerClearance(), 4);
@@ -301,7 +301,7 @@ TEST_CASE("a regrasp swings the moving finger's centre about the staying finger'
   // finger centres can only go from its value where the swing leaves to its value
   // where it lands (point fingers delta apart have their centres a radius out along
   // their faces' normals, so the two differ when the faces do). ompl:PDST's place of the
-  // chip carton on MDF (seed 2, searched in session 11 without the swings' corner clearance) swings
+  // chip carton on MDF (seed 2, searched without the swings' corner clearance) swings
   // finger 1 about finger 2 from one face to the next: the distance between the
   // centres changes by 7.9 mm from the start to the landing. A radius displacement
   // blended between the two faces instead shrinks mid-swing and asks the gripper to

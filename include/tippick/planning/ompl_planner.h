@@ -3,6 +3,7 @@
 /// (docs/planner.md, "OMPL hybrid search"). No OMPL type appears here.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,18 @@ struct OmplPlanInfo {
 
 /// The OMPL control planners tippick offers: RRT, KPIECE1, EST, PDST, SST.
 const std::vector<std::string>& OmplPlannerNames();
+
+/// A planner as the command line, suite files and plan files name it: "analytic", or
+/// "ompl:NAME" with NAME one of OmplPlannerNames().
+struct PlannerName {
+  std::string ompl;  ///< the OMPL planner ("RRT", ...); empty: the analytic planner
+  bool analytic() const { return ompl.empty(); }
+  /// "analytic" or "ompl:NAME".
+  std::string ToString() const;
+};
+
+/// The planner `text` names; nothing when it names no planner tippick offers.
+std::optional<PlannerName> ParsePlannerName(const std::string& text);
 
 /// Searches for a pick (or a place: the pick reversed) and returns it as a dense,
 /// verified Plan with planner "ompl:NAME"; status "timeout" when nothing was found in
