@@ -129,6 +129,7 @@ tippick_module(io
   src/io/bench_suite_file.cc
   src/io/svg_render.cc
   src/io/simulation_report.cc
+  src/io/output_file.cc
 )
 target_link_libraries(tippick_io PUBLIC Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 target_include_directories(tippick_geometry PRIVATE ${POLYCLIPPING_INCLUDE_DIR})
@@ -235,6 +236,7 @@ if(TIPPICK_BUILD_TESTS)
     tests/planning/quasistatic_test.cc
     tests/io/scene_file_test.cc
     tests/io/svg_render_test.cc
+    tests/io/output_file_test.cc
     tests/simulation/calibration_test.cc
     tests/simulation/replay_test.cc
     tests/simulation/monte_carlo_test.cc
