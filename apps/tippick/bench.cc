@@ -6,11 +6,13 @@
 #include <cerrno>
 #include <cstdio>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 #include "commands.h"
 #include "tippick/errors.h"
 #include "tippick/io/bench_suite_file.h"
+#include "tippick/io/output_file.h"
 #include "tippick/planning/benchmark.h"
 #include "tippick/planning/ompl_planner.h"
 
@@ -57,8 +59,10 @@ int RunBench(const BenchOptions& o) {
                 << run + 1 << "/" << runs << "        " << std::flush;
     };
     settings.seed = o.seed + kCaseSeedStride * k;
+    std::ostringstream text;
     const std::vector<BenchPlannerResult> results =
-        RunBenchmark(suite.name + "/" + c.name, problem, suite.planners, settings, log, progress);
+        RunBenchmark(suite.name + "/" + c.name, problem, suite.planners, settings, text, progress);
+    WriteFileAtomically(log, text.str());
     std::cerr << "\r" << std::string(78, ' ') << "\r";
     std::cout << c.name << ":";
     for (const BenchPlannerResult& r : results) {

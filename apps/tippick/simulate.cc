@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <optional>
@@ -18,6 +17,7 @@
 #include "commands.h"
 #include "tippick/errors.h"
 #include "tippick/io/bench_suite_file.h"
+#include "tippick/io/output_file.h"
 #include "tippick/io/plan_file.h"
 #include "tippick/io/simulation_report.h"
 #include "tippick/planning/analytic_planner.h"
@@ -195,12 +195,6 @@ Candidate ChoosePlan(const PlanningProblem& problem, const std::vector<std::stri
   return best ? *best : *first;
 }
 
-void WriteText(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out) ThrowUnreadable("cannot write " + path);
-}
-
 int RunSuite(const SimulateOptions& o, const NoiseModel& noise, int trials) {
   if (o.output.empty()) throw CLI::RequiredError("-o (the report folder, with --suite)");
   const BenchSuite suite = ReadBenchSuiteFile(o.suite);
@@ -278,10 +272,10 @@ int RunSuite(const SimulateOptions& o, const NoiseModel& noise, int trials) {
                                (o.guarded ? " (torque error: in the force guard of regrasp landings)" : "") +
                                "; seed " + std::to_string(o.seed) + "; paper: " +
                                (reference.empty() ? "none" : reference) + ".";
-  WriteText(base + ".csv", SimulationCsv(rows));
   const std::string mode = ReplayGuardsName(Settings(o).guards);
-  WriteText(base + ".md", SimulationMarkdown(rows, suite.name + " in simulation, " + mode, settings));
-  WriteText(base + ".svg", SimulationSvg(rows, suite.name + ": success rate, paper vs simulation (" + mode + ")"));
+  WriteFilesAtomically({{base + ".csv", SimulationCsv(rows)},
+                        {base + ".md", SimulationMarkdown(rows, suite.name + " in simulation, " + mode, settings)},
+                        {base + ".svg", SimulationSvg(rows, suite.name + ": success rate, paper vs simulation (" + mode + ")")}});
   const SimulationTotals t = TotalsOf(rows);
   std::cout << suite.name << " in simulation (" << ReplayGuardsName(Settings(o).guards) << "): picking " << t.pick_successes << "/" << t.pick_trials << " ("
             << Percent(t.pick_successes, t.pick_trials) << "), placing " << t.place_successes << "/" << t.place_trials

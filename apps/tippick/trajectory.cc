@@ -12,6 +12,7 @@
 #include "commands.h"
 #include "tippick/errors.h"
 #include "tippick/io/arm_file.h"
+#include "tippick/io/output_file.h"
 #include "tippick/io/plan_file.h"
 
 namespace tippick::cli {
@@ -57,7 +58,7 @@ int RunTrajectory(const TrajectoryOptions& o) {
     std::cout << o.plan_path << ": no trajectory: " << timed.reason << '\n';
     return kExitNo;
   }
-  WriteTrajectoryCsv(timed, o.rate_hz, o.output);
+  WriteFileAtomically(o.output, [&](std::ostream& out) { WriteTrajectoryCsv(timed, o.rate_hz, out); });
 
   const std::size_t samples = SampleTimes(timed.trajectory.duration(), o.rate_hz).size();
   std::cout << o.plan_path << ": " << samples << " samples over "

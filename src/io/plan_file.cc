@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tippick/errors.h"
+#include "tippick/io/output_file.h"
 
 namespace tippick {
 namespace {
@@ -244,12 +245,7 @@ std::string PlanToJson(const Plan& plan) {
   return j.dump(1) + "\n";
 }
 
-void WritePlanFile(const Plan& plan, const std::string& path) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) ThrowUnreadable(path + ": cannot open for writing");
-  out << PlanToJson(plan);
-  if (!out) ThrowUnreadable(path + ": write failed");
-}
+void WritePlanFile(const Plan& plan, const std::string& path) { WriteFileAtomically(path, PlanToJson(plan)); }
 
 Plan ParsePlanJson(const std::string& text, const std::string& name) {
   Json root;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -11,6 +10,7 @@
 
 #include "io/xml_text.h"
 #include "tippick/errors.h"
+#include "tippick/io/output_file.h"
 
 namespace tippick {
 namespace {
@@ -595,12 +595,6 @@ std::string RenderAnimatedSvg(const Plan& plan, const RenderOptions& options) {
   return out.str();
 }
 
-void WriteSvgFile(const std::string& svg, const std::string& path) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) ThrowUnreadable(path + ": cannot open for writing");
-  out << svg;
-  out.flush();
-  if (!out) ThrowUnreadable(path + ": write failed");
-}
+void WriteSvgFile(const std::string& svg, const std::string& path) { WriteFileAtomically(path, svg); }
 
 }  // namespace tippick

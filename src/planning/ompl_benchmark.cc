@@ -82,7 +82,7 @@ double Median(std::vector<double> v) {
 
 std::vector<BenchPlannerResult> RunBenchmark(const std::string& experiment, const PlanningProblem& problem,
                                              const std::vector<std::string>& planners, const BenchSettings& settings,
-                                             const std::string& log_path, const BenchProgress& progress) {
+                                             std::ostream& log, const BenchProgress& progress) {
   if (!(settings.time > 0) || settings.runs < 1 || !(settings.memory > 0)) {
     ThrowInvalidData("benchmark: time and memory must be > 0 and runs >= 1");
   }
@@ -159,7 +159,7 @@ std::vector<BenchPlannerResult> RunBenchmark(const std::string& experiment, cons
                                           0.05, /*displayProgress=*/false, /*saveConsoleOutput=*/false,
                                           /*simplify=*/false);
   bench.benchmark(request);
-  if (!bench.saveResultsToFile(log_path.c_str())) ThrowUnreadable("cannot write the benchmark log " + log_path);
+  if (!bench.saveResultsToStream(log)) ThrowUnreadable(experiment + ": cannot write the benchmark log");
 
   std::vector<BenchPlannerResult> out;
   for (const std::string& name : planners) {

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -673,29 +672,25 @@ std::vector<double> TrajectoryRow(const PlanTrajectory& timed, double t) {
   return row;
 }
 
-std::string TrajectoryCsv(const PlanTrajectory& timed, double rate_hz) {
+void WriteTrajectoryCsv(const PlanTrajectory& timed, double rate_hz, std::ostream& csv) {
   if (!timed.ok) throw std::invalid_argument("TrajectoryCsv: the plan was not timed");
-  std::ostringstream csv;
   const std::vector<std::string> columns = TrajectoryColumns(timed);
   for (std::size_t c = 0; c < columns.size(); ++c) csv << (c ? "," : "") << columns[c];
   csv << '\n';
   for (const double t : SampleTimes(timed.trajectory.duration(), rate_hz)) {
+    if (!csv) return;
     const std::vector<double> row = TrajectoryRow(timed, t);
     csv << Format("%.6f", row[0]);
     for (std::size_t c = 1; c + 1 < row.size(); ++c) csv << ',' << Format("%.9f", row[c]);
     csv << ',' << Format("%.6f", row.back());
     csv << '\n';
   }
-  return csv.str();
 }
 
-void WriteTrajectoryCsv(const PlanTrajectory& timed, double rate_hz, const std::string& path) {
-  const std::string text = TrajectoryCsv(timed, rate_hz);
-  std::ofstream out(path, std::ios::binary);
-  if (!out) ThrowUnreadable(path + ": cannot open for writing");
-  out << text;
-  out.flush();
-  if (!out) ThrowUnreadable(path + ": write error");
+std::string TrajectoryCsv(const PlanTrajectory& timed, double rate_hz) {
+  std::ostringstream csv;
+  WriteTrajectoryCsv(timed, rate_hz, csv);
+  return csv.str();
 }
 
 }  // namespace tippick

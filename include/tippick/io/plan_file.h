@@ -11,7 +11,8 @@ namespace tippick {
 /// printed to round-trip exactly), ending in a newline.
 std::string PlanToJson(const Plan& plan);
 
-/// Writes PlanToJson to a file; throws InputError(kUnreadable) when it cannot.
+/// Writes PlanToJson to a file atomically (WriteFileAtomically); throws
+/// InputError(kUnreadable) when it cannot.
 void WritePlanFile(const Plan& plan, const std::string& path);
 
 /// Parses a plan document strictly: every required field present with the right type,

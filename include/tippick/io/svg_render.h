@@ -40,7 +40,8 @@ std::string RenderStoryboardSvg(const Plan& plan, const RenderOptions& options =
 /// first frame shows.
 std::string RenderAnimatedSvg(const Plan& plan, const RenderOptions& options = {});
 
-/// Writes text to a file; throws InputError(kUnreadable) when it cannot.
+/// Writes text to a file atomically (WriteFileAtomically); throws
+/// InputError(kUnreadable) when it cannot.
 void WriteSvgFile(const std::string& svg, const std::string& path);
 
 }  // namespace tippick

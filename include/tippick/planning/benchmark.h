@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -31,14 +32,14 @@ struct BenchPlannerResult {
 using BenchProgress = std::function<void(const std::string& planner, int run, int runs)>;
 
 /// Benchmarks `planners` ("analytic", "ompl:NAME") on `problem` and writes the OMPL
-/// benchmark log to `log_path`, experiment name `experiment`. Each run's extra
+/// benchmark log to `log` (the caller writes it to its file), experiment name
+/// `experiment`. Each run's extra
 /// properties: verified (BOOLEAN: the plan passed VerifyPlan and the collision check),
 /// steps, regrasps and waypoints (INTEGER) and min_margin (REAL, m: the smallest
 /// equilibrium margin over the plan's waypoints with their listed contacts).
-/// Throws InputError for an invalid problem or planner; kUnreadable when the log
-/// cannot be written.
+/// Throws InputError for an invalid problem or planner.
 std::vector<BenchPlannerResult> RunBenchmark(const std::string& experiment, const PlanningProblem& problem,
                                              const std::vector<std::string>& planners, const BenchSettings& settings,
-                                             const std::string& log_path, const BenchProgress& progress = {});
+                                             std::ostream& log, const BenchProgress& progress = {});
 
 }  // namespace tippick

@@ -6,6 +6,7 @@
 #include <array>
 #include <limits>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -151,8 +152,9 @@ std::vector<double> TrajectoryRow(const PlanTrajectory& timed, double t);
 /// value as %.9f (no exponents, no "-0").
 std::string TrajectoryCsv(const PlanTrajectory& timed, double rate_hz);
 
-/// Writes TrajectoryCsv to a file; throws InputError(kUnreadable) when it cannot.
-void WriteTrajectoryCsv(const PlanTrajectory& timed, double rate_hz, const std::string& path);
+/// Streams TrajectoryCsv to `out` row by row (a long trajectory is never held whole);
+/// stops at the first row after `out` fails. The file is io's (WriteFileAtomically).
+void WriteTrajectoryCsv(const PlanTrajectory& timed, double rate_hz, std::ostream& out);
 
 /// A trajectory as read back from its CSV: what the fingers do, sample by sample.
 struct TrajectorySamples {
