@@ -183,6 +183,7 @@ if(TIPPICK_BUILD_APPS)
     apps/tippick/render.cc
     apps/tippick/bench.cc
     apps/tippick/simulate.cc
+    apps/tippick/outputs.cc
     apps/tippick/commands.h
   )
   set_target_properties(tippick_cli PROPERTIES OUTPUT_NAME tippick)

@@ -2,6 +2,7 @@
 // per case of the suite (docs/benchmarking.md).
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -36,9 +37,14 @@ std::pair<int, int> ParseShard(const std::string& text) {
   return {i, n};
 }
 
+std::string LogPath(const std::string& folder, const BenchCase& c) { return folder + "/" + c.name + ".log"; }
+
 int RunBench(const BenchOptions& o) {
   const auto [shard, shards] = ParseShard(o.shard);
   const BenchSuite suite = ReadBenchSuiteFile(o.suite);
+  std::vector<NamedPath> logs;
+  for (const BenchCase& c : suite.cases) logs.push_back({"-o", LogPath(o.output, c)});
+  RefuseOutputOverInput(logs, SuiteInputs(o.suite, suite));
   const SurfaceTable surfaces = BundledSurfaces();
   MakeFolder(o.output);
   SeedOmplOnce(o.seed);
@@ -48,13 +54,16 @@ int RunBench(const BenchOptions& o) {
   std::size_t mine = 0;
   for (std::size_t k = 0; k < suite.cases.size(); ++k) mine += static_cast<int>(k % shards) == shard - 1;
   std::size_t done = 0;
+  const bool tty = isatty(2);
   for (std::size_t k = 0; k < suite.cases.size(); ++k) {
     if (static_cast<int>(k % shards) != shard - 1) continue;
     const BenchCase& c = suite.cases[k];
     const PlanningProblem problem = LoadBenchCase(c, surfaces);
-    const std::string log = o.output + "/" + c.name + ".log";
+    const std::string log = LogPath(o.output, c);
     ++done;
+    // On a terminal only: elsewhere the line, never ended, would take an error's start.
     const BenchProgress progress = [&](const std::string& planner, int run, int runs) {
+      if (!tty) return;
       std::cerr << "\rbench: case " << done << "/" << mine << " " << c.name << ": " << planner << " run "
                 << run + 1 << "/" << runs << "        " << std::flush;
     };
@@ -63,7 +72,7 @@ int RunBench(const BenchOptions& o) {
     const std::vector<BenchPlannerResult> results =
         RunBenchmark(suite.name + "/" + c.name, problem, suite.planners, settings, text, progress);
     WriteFileAtomically(log, text.str());
-    std::cerr << "\r" << std::string(78, ' ') << "\r";
+    if (tty) std::cerr << "\r" << std::string(78, ' ') << "\r";
     std::cout << c.name << ":";
     for (const BenchPlannerResult& r : results) {
       char line[160];

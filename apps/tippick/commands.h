@@ -4,10 +4,16 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "tippick/planning/defaults.h"
+
+namespace tippick {
+struct BenchSuite;
+}
 
 namespace tippick::cli {
 
@@ -19,6 +25,8 @@ enum ExitCode : int {
   kExitDataErr = 65,
   kExitNoInput = 66,
   kExitInternal = 70,
+  kExitIoErr = 74,  ///< writing stdout failed
+  // A SIGINT or SIGTERM ends the process with 128 + the signal: 130, 143 (main.cc).
 };
 
 /// Finger and ground friction when neither the command line nor the object file gives one.
@@ -50,6 +58,17 @@ void RegisterBench(CLI::App& app, int& exit_code);
 /// `tippick simulate PLAN.json [--trials N] [--noise SPEC] [--seed S] [--json]`, or
 /// `tippick simulate --suite SUITE.yaml -o DIR`.
 void RegisterSimulate(CLI::App& app, int& exit_code);
+
+/// A file named on the command line: (what names it, e.g. "-o" or "PLAN", its path).
+using NamedPath = std::pair<std::string, std::string>;
+
+/// Refuses, as a usage error (exit 64), an output that is the same file as an input
+/// or as another output (tippick::SameFile); empty paths are not given. Called before
+/// any work, so that an input is never overwritten.
+void RefuseOutputOverInput(const std::vector<NamedPath>& outputs, const std::vector<NamedPath>& inputs);
+
+/// The files a suite reads: the suite file itself, each case's object and scene file.
+std::vector<NamedPath> SuiteInputs(const std::string& suite_path, const BenchSuite& suite);
 
 /// Creates a folder (one level) unless it exists; throws InputError(kUnreadable).
 void MakeFolder(const std::string& path);

@@ -1,14 +1,74 @@
 // tippick: plan picks of objects with a gripper that cannot close.
 // The CLI only parses, loads, calls the library and writes; see spec/cli.md.
 
+#include <signal.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <exception>
 #include <iostream>
 #include <new>
 
 #include "commands.h"
 #include "tippick/errors.h"
+#include "tippick/io/output_file.h"
 
-int main(int argc, char** argv) {
+namespace {
+
+bool g_stderr_tty = false;  // set before the handlers are installed
+
+// SIGINT, SIGTERM: remove the outputs being written, say so in one line, exit 128 +
+// the signal. Only async-signal-safe calls (unlink, write, _exit): the OMPL searches and
+// the MuJoCo trials cannot be polled, so the process ends from here (docs/decisions.md).
+extern "C" void OnInterrupt(int sig) {
+  tippick::RemovePendingOutputs();
+  static const char kClear[] = "\r\033[K";  // over a progress bar
+  static const char kInt[] = "tippick: interrupted (SIGINT)\n";
+  static const char kTerm[] = "tippick: interrupted (SIGTERM)\n";
+  ssize_t ignored = 0;
+  if (g_stderr_tty) ignored = write(2, kClear, sizeof kClear - 1);
+  if (sig == SIGINT) {
+    ignored = write(2, kInt, sizeof kInt - 1);
+  } else {
+    ignored = write(2, kTerm, sizeof kTerm - 1);
+  }
+  (void)ignored;
+  _exit(128 + sig);
+}
+
+void InstallInterruptHandlers() {
+  g_stderr_tty = isatty(2);
+  struct sigaction action {};
+  action.sa_handler = OnInterrupt;
+  sigemptyset(&action.sa_mask);
+  sigaddset(&action.sa_mask, SIGINT);
+  sigaddset(&action.sa_mask, SIGTERM);
+  for (const int sig : {SIGINT, SIGTERM}) {
+    struct sigaction old {};
+    // A shell runs background jobs with SIGINT ignored; they stay so.
+    if (sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
+    sigaction(sig, &action, nullptr);
+  }
+}
+
+// Flushes stdout: a write error there (a full disk, a closed pipe) is exit 74 unless
+// the command already failed with an error of its own.
+int FinishStdout(int exit_code) {
+  errno = 0;
+  std::cout.flush();
+  const bool failed = !std::cout || std::fflush(stdout) != 0 || std::ferror(stdout);
+  if (!failed) return exit_code;
+  const int error = errno;
+  std::cerr << "tippick: error: stdout: write error" << (error ? std::string(": ") + std::strerror(error) : "")
+            << '\n';
+  return exit_code >= tippick::cli::kExitUsage ? exit_code : tippick::cli::kExitIoErr;
+}
+
+}  // namespace
+
+static int Run(int argc, char** argv) {
   using namespace tippick::cli;
   CLI::App app{"tippick: pick objects off a table with two fingers at a fixed distance"};
   app.name("tippick");
@@ -44,4 +104,9 @@ int main(int argc, char** argv) {
     std::cerr << "tippick: error: internal error: " << e.what() << '\n';
     return kExitInternal;
   }
+}
+
+int main(int argc, char** argv) {
+  InstallInterruptHandlers();
+  return FinishStdout(Run(argc, argv));
 }

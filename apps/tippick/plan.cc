@@ -70,6 +70,8 @@ int RunPlan(const PlanOptions& o) {
     return kExitOk;
   }
   if (o.object_path.empty()) throw CLI::RequiredError("OBJECT");
+  RefuseOutputOverInput({{"-o", o.output}, {"--svg", o.svg}},
+                        {{"OBJECT", o.object_path}, {"--scene", o.scene}, {"--arm", o.arm}});
   const std::optional<PlannerName> planner = ParsePlannerName(o.planner);
   if (!planner) throw CLI::ValidationError("--planner", "unknown planner '" + o.planner + "' (see --list-planners)");
   const bool analytic = planner->analytic();

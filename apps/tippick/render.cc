@@ -24,6 +24,7 @@ void RegisterRender(CLI::App& app, int& exit_code) {
                 "animated (default 200)")
       ->check(CLI::Range(2, 2000));
   c->callback([path, output, animate, frames, &exit_code] {
+    RefuseOutputOverInput({{"-o", *output}}, {{"PLAN", *path}});
     const Plan plan = ReadPlanFile(*path);
     RenderOptions options;
     if (*frames > 0) (*animate ? options.max_animation_frames : options.frames) = *frames;

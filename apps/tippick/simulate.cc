@@ -203,6 +203,10 @@ int RunSuite(const SimulateOptions& o, const NoiseModel& noise, int trials) {
     const std::filesystem::path beside = std::filesystem::path(o.suite).parent_path() / (suite.name + "_paper.csv");
     if (std::filesystem::exists(beside)) reference = beside.string();
   }
+  const std::string base = o.output + "/" + suite.name + "_simulation";
+  std::vector<NamedPath> inputs = SuiteInputs(o.suite, suite);
+  inputs.push_back({"--paper", reference});
+  RefuseOutputOverInput({{"-o", base + ".csv"}, {"-o", base + ".md"}, {"-o", base + ".svg"}}, inputs);
   const std::vector<std::optional<PaperRow>> paper = PaperRows(suite, reference);
   const SurfaceTable surfaces = BundledSurfaces();
   MakeFolder(o.output);
@@ -251,7 +255,6 @@ int RunSuite(const SimulateOptions& o, const NoiseModel& noise, int trials) {
     }
   }
   ClearProgress();
-  const std::string base = o.output + "/" + suite.name + "_simulation";
   std::string planner_text = o.planner;
   if (o.screen > 0) {
     planner_text = "the best of";

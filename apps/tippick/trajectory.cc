@@ -43,6 +43,7 @@ int RunTrajectory(const TrajectoryOptions& o) {
   CheckPositive(o.limits.max_linear_acceleration, "--max-accel", "m/s^2");
   CheckPositive(o.limits.max_angular_speed, "--max-angular-speed", "rad/s");
   CheckPositive(o.limits.max_angular_acceleration, "--max-angular-accel", "rad/s^2");
+  RefuseOutputOverInput({{"-o", o.output}}, {{"PLAN", o.plan_path}, {"--arm", o.arm_path}});
   const Plan plan = ReadPlanFile(o.plan_path);
   std::optional<DdArm> arm;
   if (!o.arm_path.empty()) arm = ReadArmFile(o.arm_path);
