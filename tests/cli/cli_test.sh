@@ -7,7 +7,8 @@ SRC=$2
 cd "$SRC"
 failures=0
 tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+mounts=""  # small file systems mounted for the output tests, unmounted at the end
+trap 'for m in $mounts; do umount "$m"; done; rm -rf "$tmp"' EXIT
 
 # expect CODE KEYWORD -- ARGS...: runs tippick, checks the exit code and, for errors,
 # that stderr is one line starting with "tippick: error:" and containing KEYWORD.
@@ -211,6 +212,126 @@ expect 64 "max-grip-force" -- simulate "$tmp/sim_plan.json" --max-grip-force 5
 expect 0 "" -- simulate --suite "$tmp/one.yaml" --noise none --max-grip-force 5 -o "$tmp/sim_grip"
 grep -q 'not in the simulation.s rates: 1 picking and 0 placing cases' "$tmp/sim_grip/one_simulation.md" \
   || { echo "FAIL: the suite report does not count the case without a plan"; failures=$((failures + 1)); }
+
+# Outputs (spec/cli.md, "Outputs"): written atomically, never over an input; a
+# write error on stdout is exit 74; SIGINT and SIGTERM end a command cleanly.
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+# no_leftovers DIR WHAT: DIR holds no temporary file of tippick's.
+no_leftovers() {
+  left=$(find "$1" -name '.*.tmp' 2>/dev/null)
+  [ -z "$left" ] || fail "$2 left temporary files: $left"
+}
+# expect_stdout_error ARGS...: tippick ARGS with stdout on a full device: exit 74 and
+# one 'tippick: error: stdout' line.
+expect_stdout_error() {
+  "$TIPPICK" "$@" >/dev/full 2>"$tmp/err"
+  got=$?
+  if [ "$got" != 74 ] || [ "$(wc -l <"$tmp/err")" != 1 ] || ! grep -q '^tippick: error: stdout: write error' "$tmp/err"; then
+    fail "tippick $* >/dev/full -> exit $got, expected 74 and one stdout error line"; sed 's/^/  stderr: /' "$tmp/err" | head -3
+  fi
+}
+if [ -w /dev/full ]; then
+  expect_stdout_error inspect "$BC" --delta 0.06
+  expect_stdout_error --help
+  expect_stdout_error plan "$BC" --delta 0.06 --json -o "$tmp/full_stdout.json"
+  expect 0 "" -- verify "$tmp/full_stdout.json"  # the plan file is written whole all the same
+  expect_stdout_error plan "$BC" --delta 0.2
+else
+  echo "SKIP: no writable /dev/full: the stdout write error checks"
+fi
+# An output into a missing folder: exit 66 naming it, nothing created.
+expect 66 "$tmp/missing/plan.json,no such file" -- plan "$BC" --delta 0.06 -o "$tmp/missing/plan.json"
+[ ! -e "$tmp/missing" ] || fail "plan -o into a missing folder created something"
+expect 66 "missing/story.svg" -- render "$tmp/plan.json" -o "$tmp/missing/story.svg"
+expect 66 "missing/t.csv" -- trajectory "$tmp/plan.json" -o "$tmp/missing/t.csv"
+# An output that is an input, or another output, is refused before any work; the
+# input is untouched.
+cp "$BC" "$tmp/object.yaml"
+cp "$tmp/plan.json" "$tmp/plan_copy.json"
+sum_object=$(cksum <"$tmp/object.yaml")
+sum_plan=$(cksum <"$tmp/plan_copy.json")
+expect 64 "object.yaml,input OBJECT" -- plan "$tmp/object.yaml" --delta 0.06 -o "$tmp/object.yaml"
+expect 64 "object.yaml,input OBJECT" -- plan "$tmp/object.yaml" --delta 0.06 --svg "$tmp/../$(basename "$tmp")/object.yaml"
+cp data/scenes/wall_left.yaml "$tmp/scene.yaml"
+sum_scene=$(cksum <"$tmp/scene.yaml")
+expect 64 "input --scene" -- plan "$BC" --delta 0.06 --scene "$tmp/scene.yaml" -o "$tmp/scene.yaml"
+[ "$(cksum <"$tmp/scene.yaml")" = "$sum_scene" ] || fail "plan -o SCENE changed the scene file"
+expect 64 "one file" -- plan "$BC" --delta 0.06 -o "$tmp/both.out" --svg "$tmp/./both.out"
+[ ! -e "$tmp/both.out" ] || fail "plan -o X --svg X wrote X"
+expect 64 "plan_copy.json,input PLAN" -- render "$tmp/plan_copy.json" -o "$tmp/plan_copy.json"
+ln -s "$tmp/plan_copy.json" "$tmp/plan_link.json"
+expect 64 "input PLAN" -- trajectory "$tmp/plan_copy.json" -o "$tmp/plan_link.json"
+[ "$(cksum <"$tmp/object.yaml")" = "$sum_object" ] || fail "plan -o OBJECT changed the object file"
+[ "$(cksum <"$tmp/plan_copy.json")" = "$sum_plan" ] || fail "render/trajectory -o PLAN changed the plan file"
+printf 'name: self\nplanners: [analytic]\ncases: [{object: %s/data/objects/beverage_container.yaml, delta: 0.059, surface: rubber}]\n' "$SRC" > "$tmp/self.yaml"
+mkdir -p "$tmp/selfdir" && cp "$tmp/self.yaml" "$tmp/selfdir/beverage_container.log"
+sum_suite=$(cksum <"$tmp/selfdir/beverage_container.log")
+expect 64 "input SUITE" -- bench "$tmp/selfdir/beverage_container.log" -o "$tmp/selfdir"
+[ "$(cksum <"$tmp/selfdir/beverage_container.log")" = "$sum_suite" ] || fail "bench -o over its suite changed it"
+no_leftovers "$tmp" "the refused outputs"
+
+# A read-only folder and a full disk, on small file systems of their own (root only).
+mkdir "$tmp/ro" "$tmp/full"
+if mount -t tmpfs -o ro,size=64k tmpfs "$tmp/ro" 2>/dev/null; then
+  mounts="$mounts $tmp/ro"
+  expect 66 "ro/plan.json,read-only" -- plan "$BC" --delta 0.06 -o "$tmp/ro/plan.json"
+  [ -z "$(ls -A "$tmp/ro")" ] || fail "plan -o into a read-only folder left files"
+else
+  echo "SKIP: cannot mount a read-only tmpfs (not root?): the read-only folder check"
+fi
+if mount -t tmpfs -o size=64k tmpfs "$tmp/full" 2>/dev/null; then
+  mounts="$mounts $tmp/full"
+  mkdir "$tmp/full/bench" "$tmp/full/sim"
+  printf 'old trajectory\n' >"$tmp/full/traj.csv"
+  cp "$tmp/full/traj.csv" "$tmp/old_traj.csv"
+  dd if=/dev/zero of="$tmp/full/filler" bs=1k 2>/dev/null  # until the disk is full
+  expect 66 "full/traj.csv,no space left" -- trajectory "$tmp/plan.json" -o "$tmp/full/traj.csv"
+  cmp -s "$tmp/full/traj.csv" "$tmp/old_traj.csv" || fail "a failed trajectory -o changed the old file"
+  expect 66 "full/none.json,no space left" -- plan "$BC" --delta 0.2 -o "$tmp/full/none.json"
+  [ ! -e "$tmp/full/none.json" ] || fail "plan -o on a full disk left a file"
+  printf 'name: quick\ntime: 0.1\nruns: 1\nplanners: [analytic]\ncases: [{object: %s/data/objects/beverage_container.yaml, delta: 0.059, surface: rubber}]\n' "$SRC" > "$tmp/quick.yaml"
+  expect 66 "beverage_container.log,no space left" -- bench "$tmp/quick.yaml" -o "$tmp/full/bench"
+  [ -z "$(ls -A "$tmp/full/bench")" ] || fail "bench on a full disk left files: $(ls -A "$tmp/full/bench")"
+  # (its progress lines come first on stderr; the error is the last line)
+  "$TIPPICK" simulate --suite "$tmp/one.yaml" --noise none -o "$tmp/full/sim" >/dev/null 2>"$tmp/err"
+  got=$?
+  [ "$got" = 66 ] && tail -n 1 "$tmp/err" | grep -q '^tippick: error: .*one_simulation\..*: cannot write: No space left on device$' \
+    || { fail "simulate --suite -o on a full disk -> exit $got, expected 66 and the error last"; tail -n 2 "$tmp/err"; }
+  [ -z "$(ls -A "$tmp/full/sim")" ] || fail "simulate --suite on a full disk left files: $(ls -A "$tmp/full/sim")"
+  no_leftovers "$tmp/full" "writes to a full disk"
+  rm -f "$tmp/full/filler"
+  expect 0 "" -- bench "$tmp/quick.yaml" -o "$tmp/full/bench"
+  [ -s "$tmp/full/bench/beverage_container.log" ] || fail "bench wrote no log once the disk had room"
+else
+  echo "SKIP: cannot mount a 64 KiB tmpfs (not root?): the full-disk checks"
+fi
+
+# SIGINT and SIGTERM: exit 130 and 143, one line on stderr, no temporary or partial file.
+# expect_signal SIG CODE ARGS...: sends SIG to tippick ARGS after 2 s (it runs far longer).
+expect_signal() {
+  sig=$1; code=$2; shift 2
+  timeout --preserve-status -s "$sig" 2 "$TIPPICK" "$@" >"$tmp/out" 2>"$tmp/err"
+  got=$?
+  if [ "$got" != "$code" ] || ! grep -q "^tippick: interrupted (SIG$sig)$" "$tmp/err"; then
+    fail "tippick $* sent SIG$sig -> exit $got, expected $code and 'tippick: interrupted (SIG$sig)'"
+    sed 's/^/  stderr: /' "$tmp/err" | tail -3
+  fi
+}
+# A trajectory of half a million samples a second (5 million rows) takes many seconds: the signal
+# comes while the CSV is streamed; the old file stays, no temporary file is left.
+printf 'old trajectory\n' >"$tmp/long.csv"
+cp "$tmp/long.csv" "$tmp/old_long.csv"
+expect_signal INT 130 trajectory "$tmp/plan.json" --rate 500000 -o "$tmp/long.csv"
+cmp -s "$tmp/long.csv" "$tmp/old_long.csv" || fail "an interrupted trajectory -o changed the old file"
+no_leftovers "$tmp" "an interrupted trajectory"
+# A bench whose searches cannot succeed (a wall on each side) runs its full time per run.
+printf 'name: slow\ntime: 5\nruns: 20\nplanners: [ompl:RRT]\ncases: [{object: %s/data/objects/beverage_container.yaml, delta: 0.06, scene: %s/data/scenes/bin.yaml}]\n' "$SRC" "$SRC" > "$tmp/slow.yaml"
+for sig in INT TERM; do
+  expect_signal "$sig" "$([ $sig = INT ] && echo 130 || echo 143)" bench "$tmp/slow.yaml" -o "$tmp/bench_$sig"
+  [ -z "$(ls -A "$tmp/bench_$sig")" ] || fail "an interrupted bench left files: $(ls -A "$tmp/bench_$sig")"
+done
+expect_signal INT 130 simulate --suite "$tmp/one.yaml" --trials 100000 --threads 2 -o "$tmp/sim_int"
+[ -z "$(ls -A "$tmp/sim_int")" ] || fail "an interrupted simulate --suite left files: $(ls -A "$tmp/sim_int")"
 
 # Bad inputs: tests/cli/bad_inputs.txt lists FILE CODE KEYWORD per line.
 while read -r file code keyword; do
