@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -88,9 +89,11 @@ int RunBench(const BenchOptions& o) {
 }  // namespace
 
 void MakeFolder(const std::string& path) {
-  if (mkdir(path.c_str(), 0777) != 0 && errno != EEXIST) ThrowUnreadable("cannot create the folder " + path);
+  if (mkdir(path.c_str(), 0777) != 0 && errno != EEXIST) {
+    ThrowUnreadable(path + ": cannot create the folder: " + std::strerror(errno));
+  }
   struct stat info;
-  if (stat(path.c_str(), &info) != 0 || !S_ISDIR(info.st_mode)) ThrowUnreadable(path + " is not a folder");
+  if (stat(path.c_str(), &info) != 0 || !S_ISDIR(info.st_mode)) ThrowUnreadable(path + ": not a folder");
 }
 
 void RegisterBench(CLI::App& app, int& exit_code) {

@@ -53,8 +53,8 @@ void InstallInterruptHandlers() {
   }
 }
 
-// Flushes stdout: a write error there (a full disk, a closed pipe) is exit 74 unless
-// the command already failed with an error of its own.
+// Flushes stdout: a write error there (a full disk; a closed pipe is SIGPIPE, as for
+// any tool) is exit 74 unless the command already failed with an error of its own.
 int FinishStdout(int exit_code) {
   errno = 0;
   std::cout.flush();

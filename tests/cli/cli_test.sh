@@ -241,9 +241,12 @@ else
 fi
 # An output into a missing folder: exit 66 naming it, nothing created.
 expect 66 "$tmp/missing/plan.json,no such file" -- plan "$BC" --delta 0.06 -o "$tmp/missing/plan.json"
-[ ! -e "$tmp/missing" ] || fail "plan -o into a missing folder created something"
 expect 66 "missing/story.svg" -- render "$tmp/plan.json" -o "$tmp/missing/story.svg"
 expect 66 "missing/t.csv" -- trajectory "$tmp/plan.json" -o "$tmp/missing/t.csv"
+printf 'name: quick\ntime: 0.1\nruns: 1\nplanners: [analytic]\ncases: [{object: %s/data/objects/beverage_container.yaml, delta: 0.059, surface: rubber}]\n' "$SRC" > "$tmp/quick.yaml"
+expect 66 "missing/logs,no such file" -- bench "$tmp/quick.yaml" -o "$tmp/missing/logs"
+expect 66 "missing/reports,no such file" -- simulate --suite "$tmp/one.yaml" --noise none -o "$tmp/missing/reports"
+[ ! -e "$tmp/missing" ] || fail "outputs into a missing folder created something"
 # An output that is an input, or another output, is refused before any work; the
 # input is untouched.
 cp "$BC" "$tmp/object.yaml"
@@ -275,7 +278,9 @@ mkdir "$tmp/ro" "$tmp/full"
 if mount -t tmpfs -o ro,size=64k tmpfs "$tmp/ro" 2>/dev/null; then
   mounts="$mounts $tmp/ro"
   expect 66 "ro/plan.json,read-only" -- plan "$BC" --delta 0.06 -o "$tmp/ro/plan.json"
-  [ -z "$(ls -A "$tmp/ro")" ] || fail "plan -o into a read-only folder left files"
+  expect 66 "ro/bench,read-only" -- bench "$tmp/quick.yaml" -o "$tmp/ro/bench"
+  expect 66 "ro/sim,read-only" -- simulate --suite "$tmp/one.yaml" --noise none -o "$tmp/ro/sim"
+  [ -z "$(ls -A "$tmp/ro")" ] || fail "outputs into a read-only folder left files"
 else
   echo "SKIP: cannot mount a read-only tmpfs (not root?): the read-only folder check"
 fi
@@ -289,7 +294,6 @@ if mount -t tmpfs -o size=64k tmpfs "$tmp/full" 2>/dev/null; then
   cmp -s "$tmp/full/traj.csv" "$tmp/old_traj.csv" || fail "a failed trajectory -o changed the old file"
   expect 66 "full/none.json,no space left" -- plan "$BC" --delta 0.2 -o "$tmp/full/none.json"
   [ ! -e "$tmp/full/none.json" ] || fail "plan -o on a full disk left a file"
-  printf 'name: quick\ntime: 0.1\nruns: 1\nplanners: [analytic]\ncases: [{object: %s/data/objects/beverage_container.yaml, delta: 0.059, surface: rubber}]\n' "$SRC" > "$tmp/quick.yaml"
   expect 66 "beverage_container.log,no space left" -- bench "$tmp/quick.yaml" -o "$tmp/full/bench"
   [ -z "$(ls -A "$tmp/full/bench")" ] || fail "bench on a full disk left files: $(ls -A "$tmp/full/bench")"
   # (its progress lines come first on stderr; the error is the last line)
