@@ -321,11 +321,13 @@ expect_signal() {
     sed 's/^/  stderr: /' "$tmp/err" | tail -3
   fi
 }
-# A trajectory of half a million samples a second (5 million rows) takes many seconds: the signal
-# comes while the CSV is streamed; the old file stays, no temporary file is left.
+# A trajectory of nearly 10 million rows (the cap) takes many seconds to write: the
+# signal comes while the CSV is streamed; the old file stays, no temporary file is left.
+expect 0 "" -- trajectory "$tmp/plan.json" -o "$tmp/short.csv"
+rate=$(sed -n 's/.* samples over \([0-9.]*\) s .*/\1/p' "$tmp/out" | awk '{ printf "%d", 9.9e6 / $1 }')
 printf 'old trajectory\n' >"$tmp/long.csv"
 cp "$tmp/long.csv" "$tmp/old_long.csv"
-expect_signal INT 130 trajectory "$tmp/plan.json" --rate 500000 -o "$tmp/long.csv"
+expect_signal INT 130 trajectory "$tmp/plan.json" --rate "$rate" -o "$tmp/long.csv"
 cmp -s "$tmp/long.csv" "$tmp/old_long.csv" || fail "an interrupted trajectory -o changed the old file"
 no_leftovers "$tmp" "an interrupted trajectory"
 # A bench whose searches cannot succeed (a wall on each side) runs its full time per run.
