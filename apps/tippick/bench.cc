@@ -2,15 +2,19 @@
 // per case of the suite (docs/benchmarking.md).
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 #include "commands.h"
 #include "tippick/errors.h"
 #include "tippick/io/bench_suite_file.h"
+#include "tippick/io/output_file.h"
 #include "tippick/planning/benchmark.h"
 #include "tippick/planning/ompl_planner.h"
 
@@ -34,9 +38,14 @@ std::pair<int, int> ParseShard(const std::string& text) {
   return {i, n};
 }
 
+std::string LogPath(const std::string& folder, const BenchCase& c) { return folder + "/" + c.name + ".log"; }
+
 int RunBench(const BenchOptions& o) {
   const auto [shard, shards] = ParseShard(o.shard);
   const BenchSuite suite = ReadBenchSuiteFile(o.suite);
+  std::vector<NamedPath> logs;
+  for (const BenchCase& c : suite.cases) logs.push_back({"-o", LogPath(o.output, c)});
+  RefuseOutputOverInput(logs, SuiteInputs(o.suite, suite));
   const SurfaceTable surfaces = BundledSurfaces();
   MakeFolder(o.output);
   SeedOmplOnce(o.seed);
@@ -46,20 +55,25 @@ int RunBench(const BenchOptions& o) {
   std::size_t mine = 0;
   for (std::size_t k = 0; k < suite.cases.size(); ++k) mine += static_cast<int>(k % shards) == shard - 1;
   std::size_t done = 0;
+  const bool tty = isatty(2);
   for (std::size_t k = 0; k < suite.cases.size(); ++k) {
     if (static_cast<int>(k % shards) != shard - 1) continue;
     const BenchCase& c = suite.cases[k];
     const PlanningProblem problem = LoadBenchCase(c, surfaces);
-    const std::string log = o.output + "/" + c.name + ".log";
+    const std::string log = LogPath(o.output, c);
     ++done;
+    // On a terminal only: elsewhere the line, never ended, would take an error's start.
     const BenchProgress progress = [&](const std::string& planner, int run, int runs) {
+      if (!tty) return;
       std::cerr << "\rbench: case " << done << "/" << mine << " " << c.name << ": " << planner << " run "
                 << run + 1 << "/" << runs << "        " << std::flush;
     };
     settings.seed = o.seed + kCaseSeedStride * k;
+    std::ostringstream text;
     const std::vector<BenchPlannerResult> results =
-        RunBenchmark(suite.name + "/" + c.name, problem, suite.planners, settings, log, progress);
-    std::cerr << "\r" << std::string(78, ' ') << "\r";
+        RunBenchmark(suite.name + "/" + c.name, problem, suite.planners, settings, text, progress);
+    WriteFileAtomically(log, text.str());
+    if (tty) std::cerr << "\r" << std::string(78, ' ') << "\r";
     std::cout << c.name << ":";
     for (const BenchPlannerResult& r : results) {
       char line[160];
@@ -75,9 +89,11 @@ int RunBench(const BenchOptions& o) {
 }  // namespace
 
 void MakeFolder(const std::string& path) {
-  if (mkdir(path.c_str(), 0777) != 0 && errno != EEXIST) ThrowUnreadable("cannot create the folder " + path);
+  if (mkdir(path.c_str(), 0777) != 0 && errno != EEXIST) {
+    ThrowUnreadable(path + ": cannot create the folder: " + std::strerror(errno));
+  }
   struct stat info;
-  if (stat(path.c_str(), &info) != 0 || !S_ISDIR(info.st_mode)) ThrowUnreadable(path + " is not a folder");
+  if (stat(path.c_str(), &info) != 0 || !S_ISDIR(info.st_mode)) ThrowUnreadable(path + ": not a folder");
 }
 
 void RegisterBench(CLI::App& app, int& exit_code) {

@@ -12,6 +12,7 @@
 #include "commands.h"
 #include "tippick/errors.h"
 #include "tippick/io/arm_file.h"
+#include "tippick/io/output_file.h"
 #include "tippick/io/plan_file.h"
 
 namespace tippick::cli {
@@ -42,6 +43,7 @@ int RunTrajectory(const TrajectoryOptions& o) {
   CheckPositive(o.limits.max_linear_acceleration, "--max-accel", "m/s^2");
   CheckPositive(o.limits.max_angular_speed, "--max-angular-speed", "rad/s");
   CheckPositive(o.limits.max_angular_acceleration, "--max-angular-accel", "rad/s^2");
+  RefuseOutputOverInput({{"-o", o.output}}, {{"PLAN", o.plan_path}, {"--arm", o.arm_path}});
   const Plan plan = ReadPlanFile(o.plan_path);
   std::optional<DdArm> arm;
   if (!o.arm_path.empty()) arm = ReadArmFile(o.arm_path);
@@ -57,7 +59,7 @@ int RunTrajectory(const TrajectoryOptions& o) {
     std::cout << o.plan_path << ": no trajectory: " << timed.reason << '\n';
     return kExitNo;
   }
-  WriteTrajectoryCsv(timed, o.rate_hz, o.output);
+  WriteFileAtomically(o.output, [&](std::ostream& out) { WriteTrajectoryCsv(timed, o.rate_hz, out); });
 
   const std::size_t samples = SampleTimes(timed.trajectory.duration(), o.rate_hz).size();
   std::cout << o.plan_path << ": " << samples << " samples over "
