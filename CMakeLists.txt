@@ -96,6 +96,8 @@ tippick_module(planning
   src/planning/analytic_procedure.cc
   src/planning/analytic_planner.cc
   src/planning/verify.cc
+  src/planning/verify_steps.cc
+  src/planning/printable.cc
   src/planning/collision.cc
   src/planning/hybrid_model.cc
   src/planning/hybrid_geometry.cc
@@ -225,6 +227,7 @@ if(TIPPICK_BUILD_TESTS)
     tests/kinematics/dd_arm_test.cc
     tests/trajectory/trajectory_test.cc
     tests/io/object_file_test.cc
+    tests/io/plan_file_test.cc
     tests/planning/analytic_planner_test.cc
     tests/planning/verify_test.cc
     tests/planning/robustness_test.cc

@@ -1,19 +1,28 @@
 #include "tippick/io/plan_file.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
-#include <sstream>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "tippick/errors.h"
+#include "tippick/planning/limits.h"
+#include "tippick/planning/printable.h"
 
 namespace tippick {
 namespace {
 
 using Json = nlohmann::ordered_json;
+
+std::string NumberText(double v, int digits) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
+  return buffer;
+}
 
 Json Point(const Vec2& p) { return Json::array({p.x(), p.y()}); }
 
@@ -47,6 +56,123 @@ Json WaypointToJson(const Waypoint& w) {
   return j;
 }
 
+// Where a value sits in the document, for messages: "waypoints[3].t".
+struct Frame {
+  bool object = false;
+  std::string key;        // object: the key of the value being read
+  std::size_t index = 0;  // array: the index of the value being read
+  std::set<std::string> keys;
+};
+
+std::string PathOf(const std::vector<Frame>& stack) {
+  std::string path;
+  for (const Frame& f : stack) {
+    if (f.object) {
+      path += (path.empty() ? "" : ".") + PrintableText(f.key);
+    } else {
+      path += "[" + std::to_string(f.index) + "]";
+    }
+  }
+  return path.empty() ? "plan" : path;
+}
+
+// Builds the document through nlohmann's DOM builder, refusing before it grows:
+// nesting deeper than kMaxJsonDepth, more than kMaxJsonValues values or kMaxWaypoints
+// elements in one array, duplicate keys, strings that are not UTF-8 or too long, and
+// numbers outside the range of a double. The first refusal is kept for the message.
+class LimitedSax {
+ public:
+  explicit LimitedSax(Json& root) : dom_(root, false) {}
+
+  const std::string& error() const { return error_; }
+
+  bool null() { return Value() && Done(dom_.null()); }
+  bool boolean(bool v) { return Value() && Done(dom_.boolean(v)); }
+  bool number_integer(Json::number_integer_t v) { return Value() && Done(dom_.number_integer(v)); }
+  bool number_unsigned(Json::number_unsigned_t v) { return Value() && Done(dom_.number_unsigned(v)); }
+  bool number_float(Json::number_float_t v, const std::string& s) {
+    if (!std::isfinite(v)) return Fail(PathOf(stack_), "the number " + s + " is outside the range of a double");
+    return Value() && Done(dom_.number_float(v, s));
+  }
+  bool string(std::string& v) { return Value() && Text(v) && Done(dom_.string(v)); }
+  bool binary(Json::binary_t& v) { return Value() && Done(dom_.binary(v)); }
+  bool start_object(std::size_t n) { return Open(true) && dom_.start_object(n); }
+  bool start_array(std::size_t n) { return Open(false) && dom_.start_array(n); }
+  bool key(std::string& k) {
+    Frame& f = stack_.back();
+    if (!Text(k)) return false;
+    if (!f.keys.insert(k).second) {
+      f.key = k;
+      return Fail(PathOf(stack_), "duplicate key (each field may appear once)");
+    }
+    f.key = k;
+    return dom_.key(k);
+  }
+  bool end_object() { return Close() && Done(dom_.end_object()); }
+  bool end_array() { return Close() && Done(dom_.end_array()); }
+  bool parse_error(std::size_t, const std::string& token, const nlohmann::detail::exception& e) {
+    if (!error_.empty()) return false;
+    if (e.id == 406) return Fail(PathOf(stack_), "the number " + PrintableText(token) + " is outside the range of a double");
+    error_ = PathOf(stack_) + ": not valid JSON: " + PrintableText(e.what());
+    return false;
+  }
+
+ private:
+  bool Fail(const std::string& path, const std::string& what) {
+    if (error_.empty()) error_ = path + ": " + what;
+    return false;
+  }
+
+  // Every value counts against the budget; an array's element against its length.
+  bool Value() {
+    if (++values_ > limits::kMaxJsonValues) {
+      return Fail(PathOf(stack_), "more than " + std::to_string(limits::kMaxJsonValues) + " JSON values in one plan");
+    }
+    if (!stack_.empty() && !stack_.back().object && stack_.back().index >= limits::kMaxWaypoints) {
+      return Fail(PathOf(stack_), "more than " + std::to_string(limits::kMaxWaypoints) + " elements in one array");
+    }
+    return true;
+  }
+
+  bool Text(const std::string& v) {
+    if (v.size() > limits::kMaxTextBytes) {
+      return Fail(PathOf(stack_), "a string longer than " + std::to_string(limits::kMaxTextBytes) + " bytes");
+    }
+    if (!IsValidUtf8(v)) return Fail(PathOf(stack_), "not UTF-8 text: '" + PrintableText(v) + "'");
+    return true;
+  }
+
+  bool Open(bool object) {
+    if (!Value()) return false;
+    if (static_cast<int>(stack_.size()) >= limits::kMaxJsonDepth) {
+      return Fail(PathOf(stack_), "nested deeper than " + std::to_string(limits::kMaxJsonDepth) + " levels");
+    }
+    stack_.push_back(Frame{object, {}, 0, {}});
+    return true;
+  }
+
+  bool Close() {
+    stack_.pop_back();
+    return true;
+  }
+
+  // After a whole value: the enclosing array moves on to its next element.
+  bool Done(bool ok) {
+    if (ok && !stack_.empty() && !stack_.back().object) ++stack_.back().index;
+    return ok;
+  }
+
+  nlohmann::detail::json_sax_dom_parser<Json> dom_;
+  std::vector<Frame> stack_;
+  std::size_t values_ = 0;
+  std::string error_;
+};
+
+std::string RangeText(const limits::Range& r) {
+  const std::string unit = *r.unit ? std::string(" ") + r.unit : std::string();
+  return "[" + NumberText(r.lo, 6) + ", " + NumberText(r.hi, 6) + "]" + unit + " (" + r.why + ")";
+}
+
 // Strict reader: a path for messages, type checks, no unknown keys.
 class Reader {
  public:
@@ -69,25 +195,33 @@ class Reader {
     return Reader(file_, node_.at(i), path_ + "[" + std::to_string(i) + "]");
   }
 
-  bool Has(const std::string& key) const { return node_.is_object() && node_.contains(key); }
-
   void OnlyKeys(const std::set<std::string>& allowed) const {
     if (!node_.is_object()) Fail("expected an object");
     for (const auto& item : node_.items()) {
-      if (!allowed.count(item.key())) Fail("unknown field '" + item.key() + "'");
+      if (!allowed.count(item.key())) Fail("unknown field '" + PrintableText(item.key()) + "'");
     }
   }
 
-  double Number() const {
+  /// A number in `range` (finite: the range is).
+  double Number(const limits::Range& range) const {
     if (!node_.is_number()) Fail("expected a number");
     const double v = node_.get<double>();
     if (!std::isfinite(v)) Fail("not a finite number");
+    if (!range.Contains(v)) Fail(NumberText(v, 9) + " is outside " + RangeText(range));
     return v;
   }
 
   long long Integer() const {
     if (!node_.is_number_integer()) Fail("expected an integer");
+    if (node_.is_number_unsigned() && node_.get<std::uint64_t>() > 1'000'000'000u) Fail("integer out of range");
     return node_.get<long long>();
+  }
+
+  /// Any integer from 0 to 2^64 - 1 (a seed).
+  std::uint64_t Unsigned() const {
+    if (node_.is_number_unsigned()) return node_.get<std::uint64_t>();
+    if (node_.is_number_integer()) Fail("must be >= 0");
+    Fail("expected an integer from 0 to 18446744073709551615");
   }
 
   std::string Text() const {
@@ -95,20 +229,15 @@ class Reader {
     return node_.get<std::string>();
   }
 
-  std::size_t ArraySize() const {
+  std::size_t ArraySize(std::size_t max, const char* what) const {
     if (!node_.is_array()) Fail("expected an array");
+    if (node_.size() > max) Fail("more than " + std::to_string(max) + " " + what);
     return node_.size();
   }
 
-  Vec2 Point2() const {
-    if (ArraySize() != 2) Fail("expected [x, y]");
-    return Vec2((*this)[0].Number(), (*this)[1].Number());
-  }
-
-  std::string OneOf(const std::set<std::string>& values) const {
-    const std::string v = Text();
-    if (!values.count(v)) Fail("unexpected value '" + v + "'");
-    return v;
+  Vec2 Point2(const limits::Range& range = limits::kCoordinate) const {
+    if (ArraySize(2, "numbers") != 2) Fail("expected [x, y]");
+    return Vec2((*this)[0].Number(range), (*this)[1].Number(range));
   }
 
   /// The one of `values` whose plan-file word (ToString) is the text.
@@ -118,7 +247,7 @@ class Reader {
     for (const Enum e : values) {
       if (v == ToString(e)) return e;
     }
-    Fail("unexpected value '" + v + "'");
+    Fail("unexpected value '" + PrintableText(v) + "'");
   }
 
  private:
@@ -157,24 +286,34 @@ PlanStep ReadStep(const Reader& r) {
 Waypoint ReadWaypoint(const Reader& r) {
   r.OnlyKeys({"t", "step", "object_pose", "fingers", "contacts"});
   Waypoint w;
-  w.t = r["t"].Number();
+  w.t = r["t"].Number(limits::kTime);
   w.step = SmallIndex(r["step"]);
   const Reader pose = r["object_pose"];
-  if (pose.ArraySize() != 3) pose.Fail("expected [x, y, theta]");
-  w.object_pose = Vec3(pose[0].Number(), pose[1].Number(), pose[2].Number());
+  if (pose.ArraySize(3, "numbers") != 3) pose.Fail("expected [x, y, theta]");
+  w.object_pose = Vec3(pose[0].Number(limits::kCoordinate), pose[1].Number(limits::kCoordinate),
+                       pose[2].Number(limits::kAngle));
   const Reader fingers = r["fingers"];
-  if (fingers.ArraySize() != 2) fingers.Fail("expected two finger positions");
+  if (fingers.ArraySize(2, "fingers") != 2) fingers.Fail("expected two finger positions");
   w.fingers = {fingers[0].Point2(), fingers[1].Point2()};
   const Reader contacts = r["contacts"];
-  const std::size_t n = contacts.ArraySize();
-  if (n > 16) contacts.Fail("too many contacts");
+  const std::size_t n = contacts.ArraySize(limits::kMaxContacts, "contacts");
   for (std::size_t i = 0; i < n; ++i) {
     const Reader c = contacts[i];
     c.OnlyKeys({"with", "point", "normal", "mu"});
     w.contacts.push_back(PlanContact{c["with"].OneOf({Body::kGround, Body::kFinger1, Body::kFinger2}),
-                                     c["point"].Point2(), c["normal"].Point2(), c["mu"].Number()});
+                                     c["point"].Point2(), c["normal"].Point2(), c["mu"].Number(limits::kFriction)});
   }
   return w;
+}
+
+void ReadObject(const Reader& object, Plan& plan) {
+  object.OnlyKeys({"name", "polygon", "com", "mass"});
+  plan.object_name = object["name"].Text();
+  const Reader polygon = object["polygon"];
+  const std::size_t n = polygon.ArraySize(limits::kMaxVertices, "vertices");
+  for (std::size_t i = 0; i < n; ++i) plan.polygon.push_back(polygon[i].Point2());
+  plan.com = object["com"].Point2();
+  plan.mass = object["mass"].Number(limits::kMass);
 }
 
 Plan ReadPlan(const Reader& r) {
@@ -187,33 +326,24 @@ Plan ReadPlan(const Reader& r) {
   plan.status = r["status"].OneOf({PlanStatus::kSolved, PlanStatus::kInfeasible, PlanStatus::kTimeout});
   plan.reason = r["reason"].Text();
   plan.planner = r["planner"].Text();
-  const long long seed = r["seed"].Integer();
-  if (seed < 0) r["seed"].Fail("must be >= 0");
-  plan.seed = static_cast<std::uint64_t>(seed);
-  plan.planning_time_s = r["planning_time_s"].Number();
-  const Reader object = r["object"];
-  object.OnlyKeys({"name", "polygon", "com", "mass"});
-  plan.object_name = object["name"].Text();
-  const Reader polygon = object["polygon"];
-  const std::size_t n = polygon.ArraySize();
-  if (n > 100'000) polygon.Fail("too many vertices");
-  for (std::size_t i = 0; i < n; ++i) plan.polygon.push_back(polygon[i].Point2());
-  plan.com = object["com"].Point2();
-  plan.mass = object["mass"].Number();
+  plan.seed = r["seed"].Unsigned();
+  plan.planning_time_s = r["planning_time_s"].Number(limits::kPlanningTime);
+  ReadObject(r["object"], plan);
   const Reader gripper = r["gripper"];
   gripper.OnlyKeys({"delta", "finger_radius"});
-  plan.delta = gripper["delta"].Number();
-  plan.finger_radius = gripper["finger_radius"].Number();
+  plan.delta = gripper["delta"].Number(limits::kDelta);
+  plan.finger_radius = gripper["finger_radius"].Number(limits::kFingerRadius);
   const Reader friction = r["friction"];
   friction.OnlyKeys({"ground", "finger"});
-  plan.mu_ground = friction["ground"].Number();
-  plan.mu_finger = friction["finger"].Number();
-  plan.gravity = r["gravity"].Number();
+  plan.mu_ground = friction["ground"].Number(limits::kFriction);
+  plan.mu_finger = friction["finger"].Number(limits::kFriction);
+  plan.gravity = r["gravity"].Number(limits::kGravity);
   const Reader steps = r["steps"];
-  for (std::size_t i = 0, m = steps.ArraySize(); i < m; ++i) plan.steps.push_back(ReadStep(steps[i]));
+  const std::size_t m = steps.ArraySize(limits::kMaxSteps, "steps");
+  for (std::size_t i = 0; i < m; ++i) plan.steps.push_back(ReadStep(steps[i]));
   const Reader waypoints = r["waypoints"];
-  const std::size_t count = waypoints.ArraySize();
-  if (count > 10'000'000) waypoints.Fail("too many waypoints");
+  const std::size_t count = waypoints.ArraySize(limits::kMaxWaypoints, "waypoints");
+  plan.waypoints.reserve(count);
   for (std::size_t i = 0; i < count; ++i) plan.waypoints.push_back(ReadWaypoint(waypoints[i]));
   return plan;
 }
@@ -252,18 +382,23 @@ void WritePlanFile(const Plan& plan, const std::string& path) {
 }
 
 Plan ParsePlanJson(const std::string& text, const std::string& name) {
+  if (text.size() > limits::kMaxPlanBytes) {
+    ThrowInvalidData(name + ": plan file larger than " + std::to_string(limits::kMaxPlanBytes >> 20) + " MiB");
+  }
+  // nlohmann's lexer ends the document at a NUL byte; a plan is text and has none.
+  const std::size_t nul = text.find('\0');
+  if (nul != std::string::npos) ThrowInvalidData(name + ": a NUL byte at offset " + std::to_string(nul));
   Json root;
-  try {
-    root = Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    ThrowInvalidData(name + ": not valid JSON: " + e.what());
+  LimitedSax sax(root);
+  if (!Json::sax_parse(text, &sax) || !sax.error().empty()) {
+    ThrowInvalidData(name + ": " + (sax.error().empty() ? std::string("not valid JSON") : sax.error()));
   }
   try {
     return ReadPlan(Reader(name, root, ""));
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
-    ThrowInvalidData(name + ": not a valid plan: " + e.what());
+    ThrowInvalidData(name + ": not a valid plan: " + PrintableText(e.what()));
   }
 }
 
@@ -272,12 +407,15 @@ Plan ReadPlanFile(const std::string& path) {
   if (!std::filesystem::is_regular_file(path, ec)) ThrowUnreadable(path + ": no such file");
   const auto size = std::filesystem::file_size(path, ec);
   if (ec) ThrowUnreadable(path + ": cannot read: " + ec.message());
-  if (size > (1u << 30)) ThrowInvalidData(path + ": plan file larger than 1 GiB");
+  if (size > limits::kMaxPlanBytes) {
+    ThrowInvalidData(path + ": plan file larger than " + std::to_string(limits::kMaxPlanBytes >> 20) + " MiB");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) ThrowUnreadable(path + ": cannot open");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParsePlanJson(text.str(), path);
+  std::string text(static_cast<std::size_t>(size), '\0');  // one copy of the file, no more
+  in.read(text.data(), static_cast<std::streamsize>(size));
+  if (!in) ThrowUnreadable(path + ": cannot read");
+  return ParsePlanJson(text, path);
 }
 
 }  // namespace tippick

@@ -10,6 +10,8 @@
 #include "tippick/geometry/polygon.h"
 #include "tippick/mechanics/equilibrium.h"
 #include "planning/number_text.h"
+#include "planning/verify_steps.h"
+#include "tippick/planning/printable.h"
 
 namespace tippick {
 namespace {
@@ -35,7 +37,13 @@ class PlanChecker {
   VerifyReport Run() {
     VerifyReport report;
     report.waypoints = static_cast<int>(plan_.waypoints.size());
+    if (plan_.status != PlanStatus::kSolved) {
+      return Fail(report, -1, Violation{"plan", "status is '" + std::string(ToString(plan_.status)) +
+                                                    "': " + PrintableText(plan_.reason)});
+    }
+    if (auto v = CheckRanges(plan_)) return Fail(report, v->waypoint, Violation{"plan", v->what});
     if (auto v = CheckPlanLevel()) return Fail(report, -1, *v);
+    if (auto v = CheckSteps(plan_, tol_.length)) return Fail(report, v->waypoint, Violation{"steps", v->what});
     for (std::size_t k = 0; k < plan_.waypoints.size(); ++k) {
       if (auto v = CheckWaypoint(k)) return Fail(report, static_cast<int>(k), *v);
     }
@@ -56,14 +64,7 @@ class PlanChecker {
   }
 
   std::optional<Violation> CheckPlanLevel() {
-    if (plan_.status != PlanStatus::kSolved) return Violation{"plan", "status is '" + std::string(ToString(plan_.status)) + "': " + plan_.reason};
-    if (!(plan_.mass > 0.0)) return Violation{"plan", "mass " + Num(plan_.mass) + " is not > 0"};
-    if (!(plan_.delta > 0.0)) return Violation{"plan", "delta " + Num(plan_.delta) + " is not > 0"};
-    if (!(plan_.finger_radius >= 0.0)) return Violation{"plan", "finger_radius is negative"};
-    if (!(plan_.mu_ground >= 0.0) || !(plan_.mu_finger >= 0.0)) {
-      return Violation{"plan", "negative friction coefficient"};
-    }
-    if (!(plan_.gravity > 0.0)) return Violation{"plan", "gravity " + Num(plan_.gravity) + " is not > 0"};
+    // The numbers are in range (CheckRanges); now the shapes.
     try {
       polygon_.emplace(plan_.polygon);
     } catch (const InputError& e) {
@@ -75,17 +76,6 @@ class PlanChecker {
     PrepareEdgeRejects();
     if (!Polygon(ConvexHull(plan_.polygon)).ContainsStrictly(plan_.com, 0.0)) {
       return Violation{"plan", "object.com " + Pt(plan_.com) + " lies outside the object's convex hull"};
-    }
-    if (plan_.waypoints.empty()) return Violation{"plan", "a solved plan has no waypoints"};
-    for (std::size_t k = 0; k < plan_.waypoints.size(); ++k) {
-      const Waypoint& w = plan_.waypoints[k];
-      if (w.step < 0 || w.step >= static_cast<int>(plan_.steps.size())) {
-        return Violation{"plan", "waypoint " + std::to_string(k) + " names step " + std::to_string(w.step) +
-                                     " of " + std::to_string(plan_.steps.size())};
-      }
-      if (k > 0 && (w.t < plan_.waypoints[k - 1].t || w.step < plan_.waypoints[k - 1].step)) {
-        return Violation{"plan", "waypoint " + std::to_string(k) + " goes back in time or in steps"};
-      }
     }
     return std::nullopt;
   }

@@ -22,12 +22,17 @@ struct VerifyReport {
   bool valid = false;
   int waypoints = 0;
   int waypoint = -1;      ///< index of the first bad waypoint, -1 for plan-level problems
-  std::string rule;       ///< "1".."5", "start", "end", "plan"
-  std::string violation;  ///< one line with the numbers
+  std::string rule;       ///< "1".."5", "start", "end", "plan", "steps"
+  std::string violation;  ///< one line with the numbers; file text in it escaped (PrintableText)
 };
 
-/// Checks the plan by the five rules of the plan format plus the start and end
-/// conditions of a solved pick or place.
+/// Checks the plan: solved; every number in its physical range (limits.h; rule
+/// "plan"); the polygon, CoM and steps against each other, the task and the
+/// waypoints (rule "steps": indices in range, the task's order of kinds, every step
+/// with waypoints in order, no motion back in time or in no time, at least two waypoints, a
+/// tip's pole on its pivot vertex); then every waypoint by the five rules of the plan
+/// format, and the start and end conditions of a solved pick or place. A plan it
+/// accepts can be rendered, timed and replayed.
 VerifyReport VerifyPlan(const Plan& plan, const VerifyTolerances& tol = {});
 
 }  // namespace tippick
