@@ -257,6 +257,8 @@ if(TIPPICK_BUILD_TESTS)
   if(TIPPICK_BUILD_APPS)
     add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/cli_test.sh
              $<TARGET_FILE:tippick_cli> ${CMAKE_CURRENT_SOURCE_DIR})
+    add_test(NAME cli_plan_files COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/plan_files_test.py
+             $<TARGET_FILE:tippick_cli> ${CMAKE_CURRENT_SOURCE_DIR})
     add_test(NAME plans COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/tools/check_plan_test.sh $<TARGET_FILE:tippick_cli> ${CMAKE_CURRENT_SOURCE_DIR})
     add_test(NAME ompl_plans COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/tools/ompl_plans_test.py $<TARGET_FILE:tippick_cli> ${CMAKE_CURRENT_SOURCE_DIR})
     add_test(NAME bench_report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/tools/bench_report_test.sh ${CMAKE_CURRENT_SOURCE_DIR} $<TARGET_FILE:tippick_cli>)

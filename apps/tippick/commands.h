@@ -3,11 +3,13 @@
 // stores its exit code; errors in input are thrown as tippick::InputError.
 
 #include <cstdint>
+#include <ostream>
 #include <string>
 
 #include <CLI/CLI.hpp>
 
 #include "tippick/planning/defaults.h"
+#include "tippick/planning/plan.h"
 
 namespace tippick::cli {
 
@@ -50,6 +52,19 @@ void RegisterBench(CLI::App& app, int& exit_code);
 /// `tippick simulate PLAN.json [--trials N] [--noise SPEC] [--seed S] [--json]`, or
 /// `tippick simulate --suite SUITE.yaml -o DIR`.
 void RegisterSimulate(CLI::App& app, int& exit_code);
+
+/// Reads a plan file for replaying it (simulate, trajectory): a plan VerifyPlan
+/// rejects is refused (InputError kInvalidData, exit 65, the violation in the
+/// message). With `unverified`, a plan that fails only the waypoint rules (1-5,
+/// start, end) is returned all the same, and a line on `note` says so; one out of
+/// range or whose steps do not fit (rules "plan", "steps") is refused still. A plan
+/// that is not solved is returned unchecked: the caller says it has no motion.
+Plan ReadPlanForReplay(const std::string& path, bool unverified, std::ostream& note);
+
+/// `--seed S`: an integer from 0 to 2^64 - 1. CLI11 would wrap "-1" into an unsigned
+/// type, read "010" as octal and saturate past 2^64 - 1: this passes decimal digits only,
+/// leading zeros dropped (give it with ->transform, which may change the text).
+CLI::Validator SeedValidator();
 
 /// Creates a folder (one level) unless it exists; throws InputError(kUnreadable).
 void MakeFolder(const std::string& path);

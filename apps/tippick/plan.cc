@@ -18,6 +18,7 @@
 #include "tippick/io/svg_render.h"
 #include "tippick/mechanics/antipodal.h"
 #include "tippick/planning/analytic_planner.h"
+#include "tippick/planning/limits.h"
 #include "tippick/planning/ompl_planner.h"
 #include "tippick/trajectory/trajectory.h"
 
@@ -60,6 +61,30 @@ struct PlanOptions {
 void CheckCoefficient(const std::optional<double>& mu, const char* flag) {
   if (mu && !(std::isfinite(*mu) && *mu >= 0.0)) {
     ThrowInvalidData(std::string(flag) + " must be a finite coefficient >= 0");
+  }
+}
+
+// What the plan file will hold must be what its readers take (limits.h): refused
+// here, before planning, rather than written and then refused by every reader.
+void CheckFileLimits(const PlanningProblem& p, const std::string& object_path) {
+  const auto check = [](double v, const limits::Range& r, const std::string& what) {
+    if (!r.Contains(v)) {
+      char range[192];
+      std::snprintf(range, sizeof range, " %g is outside [%g, %g] %s (%s)", v, r.lo, r.hi, r.unit, r.why);
+      ThrowInvalidData(what + range + ": a plan file cannot hold it");
+    }
+  };
+  check(p.gripper.delta, limits::kDelta, "--delta");
+  check(p.gripper.finger_radius, limits::kFingerRadius, "--finger-radius");
+  check(p.mu_ground, limits::kFriction, "ground friction");
+  check(p.mu_finger, limits::kFriction, "finger friction");
+  check(p.object.mass, limits::kMass, object_path + ": mass");
+  for (const Vec2& v : p.object.polygon.vertices()) {
+    check(v.x(), limits::kCoordinate, object_path + ": polygon x");
+    check(v.y(), limits::kCoordinate, object_path + ": polygon y");
+  }
+  if (p.object.polygon.vertices().size() > limits::kMaxVertices) {
+    ThrowInvalidData(object_path + ": more than " + std::to_string(limits::kMaxVertices) + " vertices for a plan file");
   }
 }
 
@@ -110,6 +135,7 @@ int RunPlan(const PlanOptions& o) {
   }
   problem.rest_edge = o.rest_edge.value_or(object.rest_edge.value_or(-1));
   problem.task = o.place ? Task::kPlace : Task::kPick;
+  CheckFileLimits(problem, o.object_path);
   if (!o.scene.empty()) problem.scene = ReadSceneFile(o.scene);
   if (!o.arm.empty()) problem.arm = ReadArmFile(o.arm);
 
@@ -203,7 +229,8 @@ void RegisterPlan(CLI::App& app, int& exit_code) {
   c->add_option("--rest-edge", o->rest_edge, "resting edge at the start (see inspect)");
   c->add_option("--planner", o->planner, "planner name (see --list-planners)");
   c->add_option("--time", o->time_limit, "planning time limit of an OMPL planner, s (default 10; the search stops at its first plan)");
-  c->add_option("--seed", o->seed, "random seed of an OMPL planner (default 1); recorded for the deterministic analytic planner (default 0)");
+  c->add_option("--seed", o->seed, "random seed of an OMPL planner (default 1); recorded for the deterministic analytic planner (default 0)")
+      ->transform(SeedValidator());
   c->add_option("-o,--output", o->output, "plan file to write (JSON)");
   c->add_option("--svg", o->svg, "also write the plan's storyboard (SVG)");
   c->add_option("--scene", o->scene, "scene file: obstacles and the start x (YAML)");

@@ -6,6 +6,7 @@
 #include "commands.h"
 #include "tippick/io/plan_file.h"
 #include "tippick/io/svg_render.h"
+#include "tippick/planning/printable.h"
 
 namespace tippick::cli {
 
@@ -24,7 +25,12 @@ void RegisterRender(CLI::App& app, int& exit_code) {
                 "animated (default 200)")
       ->check(CLI::Range(2, 2000));
   c->callback([path, output, animate, frames, &exit_code] {
-    const Plan plan = ReadPlanFile(*path);
+    Plan plan = ReadPlanFile(*path);
+    // File text drawn as text: no control characters (not even escaped, XML 1.0 has
+    // none) and no invalid UTF-8.
+    plan.reason = PrintableText(plan.reason);
+    plan.object_name = PrintableText(plan.object_name);
+    plan.planner = PrintableText(plan.planner);
     RenderOptions options;
     if (*frames > 0) (*animate ? options.max_animation_frames : options.frames) = *frames;
     const std::string svg =

@@ -22,6 +22,7 @@
 #include "tippick/io/simulation_report.h"
 #include "tippick/planning/analytic_planner.h"
 #include "tippick/planning/ompl_planner.h"
+#include "tippick/planning/printable.h"
 #include "tippick/simulation/monte_carlo.h"
 #include "tippick/trajectory/trajectory.h"
 
@@ -48,6 +49,7 @@ struct SimulateOptions {
   double mount_rotation_stiffness = SimulationSettings{}.mount_rotation_stiffness;  // N m/rad
   std::optional<double> max_grip_force;
   bool allow_squeeze = false;
+  bool unverified = false;  // replay a plan that fails the waypoint rules (ReadPlanForReplay)
   bool guarded = false;  // the reactive guards (ReplayGuards::kGuarded); default open loop
   int threads = 0;  // 0: one per core
   bool json = false;
@@ -90,7 +92,7 @@ SimulationSettings Settings(const SimulateOptions& o) {
 }
 
 int RunOnePlan(const SimulateOptions& o, const NoiseModel& noise, int trials) {
-  const Plan plan = ReadPlanFile(o.plan);
+  const Plan plan = ReadPlanForReplay(o.plan, o.unverified, o.json ? std::cerr : std::cout);
   if (plan.status != PlanStatus::kSolved) {
     ThrowInvalidData(o.plan + ": the plan's status is '" + ToString(plan.status) + "'; only a solved plan can be simulated");
   }
@@ -110,7 +112,7 @@ int RunOnePlan(const SimulateOptions& o, const NoiseModel& noise, int trials) {
   if (o.json) {
     std::cout << TrialsJson(report) << '\n';
   } else {
-    std::cout << ToString(plan.task) << " of " << plan.object_name << " in simulation"
+    std::cout << ToString(plan.task) << " of " << PrintableText(plan.object_name) << " in simulation"
               << (o.trajectory.empty() ? "" : " along " + o.trajectory) << ": " << report.successes << "/"
               << report.trials << " trials succeeded (" << Percent(report.successes, report.trials) << "; "
               << ReplayGuardsName(report.guards) << "; noise " << NoiseSpec(noise) << ", seed " << o.seed << ")\n";
@@ -334,6 +336,9 @@ void RegisterSimulate(CLI::App& app, int& exit_code) {
   c->add_option("--trajectory", o->trajectory,
                 "replay this trajectory of PLAN (tippick trajectory's CSV): the fingers follow its samples, the plan "
                 "gives the object and what is checked");
+  c->add_flag("--unverified", o->unverified,
+              "replay a plan that tippick verify rejects by its waypoint rules (1-5, start, end), and say so; "
+              "without it such a plan is refused (exit 65)");
   c->add_flag("--guarded", o->guarded,
               "run the reactive guards: a regrasp's landing waits until finger 2 presses, the lift's start until a "
               "listed finger touches (default: open loop, as an arm playing its trajectory)");
@@ -354,7 +359,7 @@ void RegisterSimulate(CLI::App& app, int& exit_code) {
   c->add_option("--noise", o->noise,
                 "none, paper (default), or NAME=VALUE,... of com, mass, mu_ground, mu_finger, finger, torque "
                 "(docs/simulation.md)");
-  c->add_option("--seed", o->seed, "random seed of the noise (default 1)");
+  c->add_option("--seed", o->seed, "random seed of the noise (default 1)")->transform(SeedValidator());
   c->add_option("--time-scale", o->time_scale, "play the plan this many times slower (default 1)");
   c->add_option("--mount-stiffness", o->mount_stiffness,
                 "the arm's stiffness at each finger, in the plane, N/m (default 3000; an estimate: set your arm's)");

@@ -13,6 +13,7 @@
 #include "tippick/errors.h"
 #include "tippick/io/arm_file.h"
 #include "tippick/io/plan_file.h"
+#include "tippick/planning/printable.h"
 
 namespace tippick::cli {
 namespace {
@@ -21,6 +22,7 @@ struct TrajectoryOptions {
   std::string plan_path;
   std::string arm_path;
   std::string output;
+  bool unverified = false;  // time a plan that fails the waypoint rules (ReadPlanForReplay)
   double rate_hz = 100.0;
   EndEffectorLimits limits;
 };
@@ -42,7 +44,7 @@ int RunTrajectory(const TrajectoryOptions& o) {
   CheckPositive(o.limits.max_linear_acceleration, "--max-accel", "m/s^2");
   CheckPositive(o.limits.max_angular_speed, "--max-angular-speed", "rad/s");
   CheckPositive(o.limits.max_angular_acceleration, "--max-angular-accel", "rad/s^2");
-  const Plan plan = ReadPlanFile(o.plan_path);
+  const Plan plan = ReadPlanForReplay(o.plan_path, o.unverified, std::cout);
   std::optional<DdArm> arm;
   if (!o.arm_path.empty()) arm = ReadArmFile(o.arm_path);
 
@@ -54,7 +56,7 @@ int RunTrajectory(const TrajectoryOptions& o) {
     throw InputError(e.kind(), o.plan_path + ": " + e.what());
   }
   if (!timed.ok) {
-    std::cout << o.plan_path << ": no trajectory: " << timed.reason << '\n';
+    std::cout << o.plan_path << ": no trajectory: " << PrintableText(timed.reason) << '\n';
     return kExitNo;
   }
   WriteTrajectoryCsv(timed, o.rate_hz, o.output);
@@ -94,6 +96,9 @@ void RegisterTrajectory(CLI::App& app, int& exit_code) {
   CLI::Option* arm =
       c->add_option("--arm", o->arm_path, "arm file (YAML), e.g. data/arms/dd_arm.yaml");
   c->add_option("-o,--output", o->output, "trajectory file to write (CSV)")->required();
+  c->add_flag("--unverified", o->unverified,
+              "time a plan that tippick verify rejects by its waypoint rules (1-5, start, end), and say so; "
+              "without it such a plan is refused (exit 65)");
   c->add_option("--rate", o->rate_hz, "sample rate, Hz (default 100)");
   // Without an arm the limits are the end-effector's; with one they are the arm file's.
   c->add_option("--max-speed", o->limits.max_linear_speed,

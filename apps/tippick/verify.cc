@@ -5,10 +5,41 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "tippick/errors.h"
 #include "tippick/io/plan_file.h"
 #include "tippick/planning/verify.h"
 
 namespace tippick::cli {
+
+Plan ReadPlanForReplay(const std::string& path, bool unverified, std::ostream& note) {
+  Plan plan = ReadPlanFile(path);
+  if (plan.status != PlanStatus::kSolved) return plan;  // the caller says there is nothing to replay
+  const VerifyReport report = VerifyPlan(plan);
+  if (report.valid) return plan;
+  const bool malformed = report.rule == "plan" || report.rule == "steps";
+  if (!unverified || malformed) {
+    ThrowInvalidData(path + ": not a verified plan: " + report.violation +
+                     (malformed ? "" : " (--unverified replays it anyway)"));
+  }
+  note << path << ": unverified: " << report.violation << "; used anyway (--unverified)\n";
+  return plan;
+}
+
+CLI::Validator SeedValidator() {
+  // CLI11 reads the text with strtoull, base 0: "-1" wraps, "010" is octal and a
+  // number past 2^64 - 1 saturates. Only decimal digits pass, leading zeros dropped.
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const std::string max = "18446744073709551615";
+        const std::string why = "must be an integer from 0 to " + max;
+        if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) return why;
+        const std::size_t nonzero = text.find_first_not_of('0');
+        text = nonzero == std::string::npos ? "0" : text.substr(nonzero);
+        if (text.size() > max.size() || (text.size() == max.size() && text > max)) return why;
+        return "";
+      },
+      "SEED");
+}
 
 void RegisterVerify(CLI::App& app, int& exit_code) {
   auto path = std::make_shared<std::string>();
