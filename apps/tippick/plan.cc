@@ -70,7 +70,8 @@ void CheckFileLimits(const PlanningProblem& p, const std::string& object_path) {
   const auto check = [](double v, const limits::Range& r, const std::string& what) {
     if (!r.Contains(v)) {
       char range[192];
-      std::snprintf(range, sizeof range, " %g is outside [%g, %g] %s (%s)", v, r.lo, r.hi, r.unit, r.why);
+      std::snprintf(range, sizeof range, " %g is outside [%g, %g]%s%s (%s)", v, r.lo, r.hi, *r.unit ? " " : "", r.unit,
+                    r.why);
       ThrowInvalidData(what + range + ": a plan file cannot hold it");
     }
   };

@@ -128,6 +128,11 @@ def main():
     raw = write(os.path.join(tmp, "raw.json"), text=text.replace(b'"name": "', b'"name": "\xff\x1b[2J', 1))
     expect(65, ["object.name", "\\xFF"], "render", raw, "-o", out_svg)
 
+    # plan refuses what a plan file could not hold, before planning.
+    for args, word in ((["--delta", "2"], "--delta 2"), (["--delta", "0.06", "--finger-radius", "0"], "--finger-radius"),
+                       (["--delta", "0.06", "--mu-finger", "20"], "finger friction 20")):
+        expect(65, [word, "plan file cannot hold"], "plan", OBJECT, *args)
+
     # Seeds: negative refused, the whole unsigned range accepted and read back.
     for command in (["plan", OBJECT, "--delta", "0.059"], ["simulate", good, "--noise", "none"],
                     ["bench", os.path.join(SRC, "data/benchmarks/smoke.yaml"), "-o", tmp]):
