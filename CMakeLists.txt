@@ -161,7 +161,7 @@ foreach(module ${TIPPICK_MODULES})
 endforeach()
 
 if(TIPPICK_FUZZ)
-  foreach(harness fuzz_mesh fuzz_object)
+  foreach(harness fuzz_mesh fuzz_object fuzz_plan)
     add_executable(${harness} tests/fuzz/${harness}.cc)
     target_link_libraries(${harness} PRIVATE tippick)
     target_compile_definitions(${harness} PRIVATE

@@ -9,7 +9,7 @@ FUZZ_DIR=${TIPPICK_FUZZ_BUILD_DIR:-build-fuzz}
 cmake -S . -B "$FUZZ_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTIPPICK_FUZZ=ON \
   -DCMAKE_CXX_COMPILER=clang++-14 >/dev/null
 cmake --build "$FUZZ_DIR" -j2
-for harness in fuzz_mesh fuzz_object; do
+for harness in fuzz_mesh fuzz_object fuzz_plan; do
   corpus=$(mktemp -d)
   seeds="tests/fuzz/corpus/${harness#fuzz_}"
   cp -r "$seeds"/. "$corpus"/
