@@ -96,6 +96,8 @@ tippick_module(planning
   src/planning/analytic_procedure.cc
   src/planning/analytic_planner.cc
   src/planning/verify.cc
+  src/planning/verify_steps.cc
+  src/planning/printable.cc
   src/planning/collision.cc
   src/planning/hybrid_model.cc
   src/planning/hybrid_geometry.cc
@@ -160,7 +162,7 @@ foreach(module ${TIPPICK_MODULES})
 endforeach()
 
 if(TIPPICK_FUZZ)
-  foreach(harness fuzz_mesh fuzz_object)
+  foreach(harness fuzz_mesh fuzz_object fuzz_plan)
     add_executable(${harness} tests/fuzz/${harness}.cc)
     target_link_libraries(${harness} PRIVATE tippick)
     target_compile_definitions(${harness} PRIVATE
@@ -227,6 +229,7 @@ if(TIPPICK_BUILD_TESTS)
     tests/kinematics/dd_arm_test.cc
     tests/trajectory/trajectory_test.cc
     tests/io/object_file_test.cc
+    tests/io/plan_file_test.cc
     tests/planning/analytic_planner_test.cc
     tests/planning/verify_test.cc
     tests/planning/robustness_test.cc
@@ -256,6 +259,8 @@ if(TIPPICK_BUILD_TESTS)
            ${CMAKE_CURRENT_SOURCE_DIR})
   if(TIPPICK_BUILD_APPS)
     add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/cli_test.sh
+             $<TARGET_FILE:tippick_cli> ${CMAKE_CURRENT_SOURCE_DIR})
+    add_test(NAME cli_plan_files COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/plan_files_test.py
              $<TARGET_FILE:tippick_cli> ${CMAKE_CURRENT_SOURCE_DIR})
     add_test(NAME plans COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/tools/check_plan_test.sh $<TARGET_FILE:tippick_cli> ${CMAKE_CURRENT_SOURCE_DIR})
     add_test(NAME ompl_plans COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/tools/ompl_plans_test.py $<TARGET_FILE:tippick_cli> ${CMAKE_CURRENT_SOURCE_DIR})
