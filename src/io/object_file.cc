@@ -102,7 +102,8 @@ SurfaceTable ReadSurfaceFile(const std::string& path) {
   if (!surfaces.node().IsMap()) surfaces.Fail("expected a mapping of surface names");
   SurfaceTable table;
   for (const auto& entry : surfaces.node()) {
-    const std::string name = entry.first.Scalar();
+    const std::string name = Field(path, entry.first, "surfaces").Text();
+    if (name.empty()) Field(path, entry.first, "surfaces").Fail("a surface name must not be empty");
     const Field surface = surfaces.Child(name);
     surface.OnlyKeys({"mu", "source"});
     if (!surface.Has("mu")) surface.Fail("missing mu");

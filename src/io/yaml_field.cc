@@ -13,9 +13,26 @@ namespace fs = std::filesystem;
 
 std::string ReadSmallTextFile(const std::string& path, std::uintmax_t max_bytes, const char* what) {
   std::error_code ec;
-  if (!fs::exists(path, ec)) ThrowUnreadable(path + ": no such file");
-  if (fs::is_directory(path, ec)) ThrowUnreadable(path + ": is a directory, not a file");
-  if (!fs::is_regular_file(path, ec)) ThrowUnreadable(path + ": not a regular file");
+  // One status (following links) says what the path is before anything opens it: a
+  // FIFO would block the open, a device never end.
+  const fs::file_status status = fs::status(path, ec);
+  switch (status.type()) {
+    case fs::file_type::regular:
+      break;
+    case fs::file_type::not_found:
+      ThrowUnreadable(path + ": no such file");
+    case fs::file_type::directory:
+      ThrowUnreadable(path + ": not a regular file (a directory)");
+    case fs::file_type::fifo:
+      ThrowUnreadable(path + ": not a regular file (a FIFO)");
+    case fs::file_type::character:
+    case fs::file_type::block:
+      ThrowUnreadable(path + ": not a regular file (a device)");
+    case fs::file_type::none:
+      ThrowUnreadable(path + ": cannot read: " + ec.message());
+    default:
+      ThrowUnreadable(path + ": not a regular file");
+  }
   const std::uintmax_t size = fs::file_size(path, ec);
   if (ec) ThrowUnreadable(path + ": cannot read: " + ec.message());
   if (size > max_bytes) {
@@ -30,9 +47,82 @@ std::string ReadSmallTextFile(const std::string& path, std::uintmax_t max_bytes,
   return text.str();
 }
 
+bool IsValidUtf8(const std::string& text) {
+  const auto* p = reinterpret_cast<const unsigned char*>(text.data());
+  const auto* end = p + text.size();
+  while (p < end) {
+    const unsigned c = *p;
+    int extra = 0;
+    unsigned code = 0, least = 0;
+    if (c < 0x80) {
+      ++p;
+      continue;
+    } else if ((c & 0xE0) == 0xC0) {
+      extra = 1, code = c & 0x1F, least = 0x80;
+    } else if ((c & 0xF0) == 0xE0) {
+      extra = 2, code = c & 0x0F, least = 0x800;
+    } else if ((c & 0xF8) == 0xF0) {
+      extra = 3, code = c & 0x07, least = 0x10000;
+    } else {
+      return false;
+    }
+    if (end - p <= extra) return false;
+    for (int k = 1; k <= extra; ++k) {
+      if ((p[k] & 0xC0) != 0x80) return false;
+      code = (code << 6) | (p[k] & 0x3F);
+    }
+    if (code < least || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return false;
+    p += extra + 1;
+  }
+  return true;
+}
+
+namespace {
+
+// The checks of the whole document (ParseYamlText): duplicate keys, UTF-8, size.
+class DocumentCheck {
+ public:
+  explicit DocumentCheck(const std::string& name) : name_(name) {}
+
+  void Walk(const YAML::Node& node, const std::string& path, int depth) {
+    if (++nodes_ > kMaxYamlNodes) Fail(node, path, "more than " + std::to_string(kMaxYamlNodes) + " YAML nodes");
+    if (depth > 100) Fail(node, path, "nested more than 100 levels deep");
+    if (node.IsScalar()) {
+      if (!IsValidUtf8(node.Scalar())) Fail(node, path, "text is not valid UTF-8");
+    } else if (node.IsSequence()) {
+      for (std::size_t i = 0; i < node.size(); ++i) Walk(node[i], path + "[" + std::to_string(i) + "]", depth + 1);
+    } else if (node.IsMap()) {
+      std::set<std::string> keys;
+      for (const auto& entry : node) {
+        const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "?";
+        const std::string child = path.empty() ? key : path + "." + key;
+        if (!IsValidUtf8(key)) Fail(entry.first, path, "a key is not valid UTF-8");
+        if (entry.first.IsScalar() && !keys.insert(key).second) Fail(entry.first, child, "duplicate key");
+        Walk(entry.second, child, depth + 1);
+      }
+    }
+  }
+
+ private:
+  [[noreturn]] void Fail(const YAML::Node& node, const std::string& path, const std::string& what) const {
+    std::ostringstream msg;
+    msg << name_ << ": ";
+    if (node.Mark().line >= 0) msg << "line " << node.Mark().line + 1 << ": ";
+    msg << (path.empty() ? "(top)" : path) << ": " << what;
+    ThrowInvalidData(msg.str());
+  }
+
+  const std::string& name_;
+  std::size_t nodes_ = 0;
+};
+
+}  // namespace
+
 YAML::Node ParseYamlText(const std::string& text, const std::string& name) {
   try {
-    return YAML::Load(text);
+    YAML::Node root = YAML::Load(text);
+    DocumentCheck(name).Walk(root, "", 0);
+    return root;
   } catch (const YAML::Exception& e) {
     std::ostringstream msg;
     msg << name << ": ";
@@ -98,7 +188,12 @@ int YamlField::Integer() const {
 
 std::string YamlField::Text() const {
   if (!node_.IsScalar()) Fail("expected a string");
-  return node_.Scalar();
+  const std::string& text = node_.Scalar();
+  if (!IsValidUtf8(text)) Fail("text is not valid UTF-8");
+  for (char c : text) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) Fail("must not contain control characters (newlines, tabs)");
+  }
+  return text;
 }
 
 std::vector<double> YamlField::Numbers(std::size_t count) const {

@@ -16,12 +16,24 @@
 
 namespace tippick::io {
 
-/// Whole text of a regular file of at most max_bytes; kUnreadable when it cannot be
-/// read, kInvalidData when it is too large. `what` names the kind of file in messages.
+/// Whole text of a regular file of at most max_bytes; kUnreadable when it is missing,
+/// not a regular file (a directory, FIFO or device) or cannot be read, kInvalidData
+/// when it is too large. `what` names the kind of file in messages.
 std::string ReadSmallTextFile(const std::string& path, std::uintmax_t max_bytes, const char* what);
 
-/// Parses YAML text; syntax errors become InputError with the line.
+/// Parses YAML text; syntax errors become InputError with the line. The document is
+/// then walked once: a mapping with a key twice (yaml-cpp would keep one silently), a
+/// scalar that is not valid UTF-8, or more than kMaxYamlNodes nodes (aliases
+/// included) is an InputError naming the line and the field path.
 YAML::Node ParseYamlText(const std::string& text, const std::string& name);
+
+/// Nodes a document may hold, counting each use of an alias: a 4 MB file of plain
+/// data has fewer; an alias bomb has many more.
+inline constexpr std::size_t kMaxYamlNodes = 2'000'000;
+
+/// True when `text` is well-formed UTF-8 (no overlong forms, surrogates or code
+/// points above U+10FFFF).
+bool IsValidUtf8(const std::string& text);
 
 /// Runs parse(); whatever yaml-cpp or the standard library throws on hostile input
 /// becomes one InputError line "NAME: not a valid WHAT: ..."; our own InputErrors
@@ -61,7 +73,7 @@ class YamlField {
   double Number() const;          ///< finite
   double Positive(const char* unit) const;  ///< finite and > 0
   int Integer() const;            ///< 0 .. 1,000,000
-  std::string Text() const;
+  std::string Text() const;       ///< valid UTF-8, no control characters
   std::vector<double> Numbers(std::size_t count) const;  ///< a list of exactly `count`
   Vec2 Point() const;             ///< [x, y]
 

@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -76,6 +77,11 @@ TrajectorySamples ParseTrajectoryCsv(const std::string& text, const std::string&
 }
 
 TrajectorySamples ReadTrajectoryCsv(const std::string& path) {
+  // What the path is, before opening it: a FIFO would block, a device never end.
+  std::error_code ec;
+  const std::filesystem::file_type type = std::filesystem::status(path, ec).type();
+  if (type == std::filesystem::file_type::not_found) ThrowUnreadable(path + ": no such file");
+  if (type != std::filesystem::file_type::regular) ThrowUnreadable(path + ": not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) ThrowUnreadable(path + ": cannot open");
   std::ostringstream text;
