@@ -10,6 +10,7 @@
 
 #include "io/yaml_field.h"
 #include "tippick/errors.h"
+#include "tippick/io/input_limits.h"
 
 namespace tippick {
 namespace {
@@ -20,15 +21,44 @@ namespace fs = std::filesystem;
 constexpr std::uintmax_t kMaxArmBytes = 1u << 20;
 
 using ArmField = io::YamlField;
+namespace lim = input_limits;
+
+// A number in [least, most] (input_limits.h says why), in `unit`; with least > 0, a
+// value <= 0 is told as such.
+double InRange(const ArmField& field, double least, double most, const char* unit) {
+  const double value = field.Number();
+  if (least > 0.0 && !(value > 0.0)) field.Fail(std::string("must be > 0 ") + unit + ", got " + field.node().Scalar());
+  if (!(value >= least && value <= most)) {
+    std::ostringstream msg;
+    msg << "must be from " << least << " to " << most << " " << unit << ", got " << field.node().Scalar();
+    field.Fail(msg.str());
+  }
+  return value;
+}
+
+// A length of the arm, > 0 m and within the tabletop.
+double Length(const ArmField& field) {
+  const double value = field.Number();
+  if (!(value > 0.0)) field.Fail("must be > 0 m, got " + field.node().Scalar());
+  return InRange(field, 0.0, lim::kMaxArmLength, "m");
+}
+
+// A point of the arm, [x, y] with |x|, |y| within the tabletop.
+Vec2 ArmPoint(const ArmField& field) {
+  if (!field.node().IsSequence() || field.node().size() != 2) field.Fail("expected [x, y] in metres");
+  return Vec2(InRange(field.Item(0), -lim::kMaxArmLength, lim::kMaxArmLength, "m"),
+              InRange(field.Item(1), -lim::kMaxArmLength, lim::kMaxArmLength, "m"));
+}
 
 JointLimits ReadJoint(const ArmField& joint) {
   joint.OnlyKeys({"min", "max", "max_speed", "max_acceleration"});
   JointLimits limits;
-  limits.min = joint.Required("min").Number();
-  limits.max = joint.Required("max").Number();
+  limits.min = InRange(joint.Required("min"), -lim::kMaxJointAngle, lim::kMaxJointAngle, "rad");
+  limits.max = InRange(joint.Required("max"), -lim::kMaxJointAngle, lim::kMaxJointAngle, "rad");
   if (!(limits.min < limits.max)) joint.Child("max").Fail("must be greater than min");
-  limits.max_speed = joint.Required("max_speed").Positive("rad/s");
-  limits.max_acceleration = joint.Required("max_acceleration").Positive("rad/s^2");
+  limits.max_speed = InRange(joint.Required("max_speed"), lim::kMinJointSpeed, lim::kMaxJointSpeed, "rad/s");
+  limits.max_acceleration =
+      InRange(joint.Required("max_acceleration"), lim::kMinJointAcceleration, lim::kMaxJointAcceleration, "rad/s^2");
   return limits;
 }
 
@@ -67,9 +97,11 @@ DdArm ParseArm(const std::string& text, const std::string& name) {
 
   DdArm arm;
   arm.name = top.Has("name") ? top.Child("name").Text() : fs::path(name).stem().string();
-  arm.link_a = top.Required("link_a").Positive("m");
-  if (top.Has("finger1_offset")) arm.p_JF1_E = top.Child("finger1_offset").Point();
-  if (top.Has("phi_offset")) arm.phi_offset = top.Child("phi_offset").Number();
+  arm.link_a = Length(top.Required("link_a"));
+  if (top.Has("finger1_offset")) arm.p_JF1_E = ArmPoint(top.Child("finger1_offset"));
+  if (top.Has("phi_offset")) {
+    arm.phi_offset = InRange(top.Child("phi_offset"), -lim::kMaxJointAngle, lim::kMaxJointAngle, "rad");
+  }
 
   const ArmField base = top.Required("base");
   if (base.node().IsScalar()) {
@@ -78,9 +110,9 @@ DdArm ParseArm(const std::string& text, const std::string& name) {
     arm.base = ArmBasePlacement::kFirstTipPole;
   } else {
     arm.base = ArmBasePlacement::kWorldPoint;
-    arm.p_WB = base.Point();
+    arm.p_WB = ArmPoint(base);
   }
-  if (top.Has("reach_tolerance")) arm.reach_tolerance = top.Child("reach_tolerance").Positive("m");
+  if (top.Has("reach_tolerance")) arm.reach_tolerance = Length(top.Child("reach_tolerance"));
 
   const ArmField joints = top.Required("joints");
   joints.OnlyKeys({"theta1", "theta2"});

@@ -222,52 +222,69 @@ int TrialThreads(int threads, int jobs) {
 
 std::vector<TrialsReport> RunTrialBatches(const std::vector<TrialBatch>& batches, int threads,
                                           const std::function<void(int, int, std::size_t)>& progress) {
-  // One job per trial, batch by batch and in trial order within a batch.
-  struct Job {
-    std::size_t batch;
-    int trial;
-  };
-  std::vector<Job> jobs;
+  // One job per trial, batch by batch and in trial order within a batch: job j is
+  // trial j - first[b] of the batch b with first[b] <= j < first[b + 1].
+  std::vector<std::size_t> first{0};
   std::vector<Vec2> tangents;
-  for (std::size_t b = 0; b < batches.size(); ++b) {
-    if (batches[b].trials < 1) ThrowInvalidData("the number of trials must be >= 1");
-    tangents.push_back(PlacementTangent(batches[b].plan));
-    for (int k = 0; k < batches[b].trials; ++k) jobs.push_back(Job{b, k});
+  for (const TrialBatch& batch : batches) {
+    if (batch.trials < 1) ThrowInvalidData("the number of trials must be >= 1");
+    if (static_cast<long long>(first.back()) + batch.trials > kMaxTrials) {
+      ThrowInvalidData("more than " + std::to_string(kMaxTrials) + " trials in one run");
+    }
+    tangents.push_back(PlacementTangent(batch.plan));
+    first.push_back(first.back() + static_cast<std::size_t>(batch.trials));
   }
-  const int total = static_cast<int>(jobs.size());
+  const auto batch_of = [&first](std::size_t j) {
+    return static_cast<std::size_t>(std::upper_bound(first.begin(), first.end(), j) - first.begin() - 1);
+  };
+  const std::size_t count = first.back();
+  const int total = static_cast<int>(count);
   const int workers = TrialThreads(threads, total);
-  // Each job writes only its own slot: the results do not depend on which thread ran
-  // what, or when.
-  std::vector<SimulationResult> results(jobs.size());
+  // What the report needs of a trial, no more: 1e6 trials stay under 100 MB. Each job
+  // writes only its own slot, so the results do not depend on which thread ran what.
+  struct Outcome {
+    bool success = false;
+    FailureReason reason = FailureReason::kNone;
+    double failure_time = -1.0;
+    std::uint64_t state_hash = 0;
+    std::string message;
+  };
+  std::vector<Outcome> results(count);
   const auto run = [&](std::size_t j) {
-    const TrialBatch& batch = batches[jobs[j].batch];
-    const PhysicalPerturbation noise = SampleNoise(batch.noise, batch.seed, jobs[j].trial, tangents[jobs[j].batch]);
-    results[j] = batch.trajectory ? SimulateTrajectory(batch.plan, *batch.trajectory, batch.settings, noise)
-                                  : SimulatePlan(batch.plan, batch.settings, noise);
+    const std::size_t b = batch_of(j);
+    const TrialBatch& batch = batches[b];
+    const int trial = static_cast<int>(j - first[b]);
+    const PhysicalPerturbation noise = SampleNoise(batch.noise, batch.seed, trial, tangents[b]);
+    SimulationResult r = batch.trajectory ? SimulateTrajectory(batch.plan, *batch.trajectory, batch.settings, noise)
+                                          : SimulatePlan(batch.plan, batch.settings, noise);
+    results[j] = Outcome{r.success, r.reason, r.failure_time, r.state_hash, std::move(r.message)};
   };
   const auto report = [&](int done, std::size_t j) {
-    if (progress) progress(done, total, jobs[j].batch);
+    if (progress) progress(done, total, batch_of(j));
   };
   if (workers == 1) {
-    for (std::size_t j = 0; j < jobs.size(); ++j) {
+    for (std::size_t j = 0; j < count; ++j) {
       run(j);
       report(static_cast<int>(j) + 1, j);
     }
   } else {
-    RunPool(workers, jobs.size(), run, report);
+    RunPool(workers, count, run, report);
   }
   std::vector<TrialsReport> reports(batches.size());
   for (std::size_t b = 0; b < batches.size(); ++b) {
     reports[b].trials = batches[b].trials;
     reports[b].guards = batches[b].settings.guards;
+    reports[b].state_hashes.reserve(static_cast<std::size_t>(batches[b].trials));
   }
-  for (std::size_t j = 0; j < jobs.size(); ++j) {
-    TrialsReport& r = reports[jobs[j].batch];
-    const SimulationResult& result = results[j];
+  for (std::size_t j = 0; j < count; ++j) {
+    const std::size_t b = batch_of(j);
+    TrialsReport& r = reports[b];
+    Outcome& result = results[j];
     if (result.success) {
       ++r.successes;
     } else {
-      r.failures.push_back(TrialFailure{jobs[j].trial, result.reason, result.failure_time, result.message});
+      r.failures.push_back(TrialFailure{static_cast<int>(j - first[b]), result.reason, result.failure_time,
+                                        std::move(result.message)});
     }
     r.state_hashes.push_back(result.state_hash);
   }
@@ -277,7 +294,9 @@ std::vector<TrialsReport> RunTrialBatches(const std::vector<TrialBatch>& batches
 TrialsReport RunTrials(const Plan& plan, int trials, const NoiseModel& noise, std::uint64_t seed,
                        const SimulationSettings& settings, const std::function<void(int, int)>& progress,
                        int threads) {
-  if (trials < 1) ThrowInvalidData("the number of trials must be >= 1");
+  if (trials < 1 || trials > kMaxTrials) {
+    ThrowInvalidData("the number of trials must be from 1 to " + std::to_string(kMaxTrials));
+  }
   std::function<void(int, int, std::size_t)> each;
   if (progress) each = [&progress](int done, int total, std::size_t) { progress(done, total); };
   return RunTrialBatches({TrialBatch{plan, trials, noise, seed, settings, std::nullopt}}, threads, each).front();

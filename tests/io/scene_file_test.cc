@@ -1,6 +1,7 @@
 #include "tippick/io/scene_file.h"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <string>
 
 #include "tippick/errors.h"
@@ -123,6 +124,25 @@ TEST_CASE("scene obstacles must be valid polygons with usable names", "[scene]")
              Contains("obstacles[0].name: must not contain control characters"));
   CHECK_THAT(ParseError("obstacles:\n  - name: [a]\n    polygon: [[0, 0], [1, 0], [1, 1]]\n"),
              Contains("obstacles[0].name: expected a string"));
+}
+
+TEST_CASE("scene limits, duplicate keys and bad text are refused naming the field", "[scene][limits]") {
+  CHECK_THAT(ParseError("start_x: 1e16\n"), Contains("line 1: start_x: |1e16| is more than 10 m"));
+  CHECK(ParseSceneYaml("start_x: -10\n", "s.yaml").start_x == -10.0);  // the bound itself
+  CHECK_THAT(ParseError("obstacles:\n  - polygon: [[0.1, 0], [0.2, 0], [0.2, 10.5]]\n"),
+             Contains("obstacles[0].polygon[2][1]: |10.5| is more than 10 m"));
+  CHECK_THAT(ParseError("start_x: 0\nobstacles: []\nstart_x: 1\n"), Contains("line 3: start_x: duplicate key"));
+  CHECK_THAT(ParseError("obstacles:\n  - {name: a, polygon: [[0.1, 0], [0.2, 0], [0.2, 0.1]], name: b}\n"),
+             Contains("obstacles[0].name: duplicate key"));
+  CHECK_THAT(ParseError("obstacles:\n  - name: \"a\xc3\"\n    polygon: [[0.1, 0], [0.2, 0], [0.2, 0.1]]\n"),
+             Contains("obstacles[0].name: text is not valid UTF-8"));
+  // Accented names are UTF-8 and welcome.
+  CHECK(ParseSceneYaml("obstacles:\n  - name: \"mur \xc3\xa0 gauche\"\n    polygon: [[0.1, 0], [0.2, 0], [0.2, 0.1]]\n",
+                       "s.yaml").obstacles.front().name == "mur \xc3\xa0 gauche");
+  std::string many = "obstacles:\n  - polygon: [";
+  for (int k = 0; k < 2001; ++k) many += (k ? ", [" : "[") + std::to_string(0.5 + 0.1 * std::cos(k * 0.00314)) + ", " +
+                                          std::to_string(0.1 + 0.1 * std::sin(k * 0.00314)) + "]";
+  CHECK_THAT(ParseError(many + "]\n"), Contains("obstacles[0].polygon: 2001 vertices; an obstacle has at most 2000"));
 }
 
 TEST_CASE("a missing scene file is unreadable, not bad data", "[scene]") {

@@ -101,6 +101,23 @@ TEST_CASE("thread counts: 0 is one per core, clamped to the trials; negative is 
   CHECK_THROWS_AS(RunTrials(unsolved, 4, PaperNoise(), 1, {}, nullptr, 2), InputError);
 }
 
+TEST_CASE("more than kMaxTrials trials are refused before any runs", "[simulation][limits]") {
+  Plan unsolved;  // a trial of it would fail with its own message
+  unsolved.status = PlanStatus::kInfeasible;
+  int calls = 0;
+  const auto count = [&](int, int, std::size_t) { ++calls; };
+  const TrialBatch half{unsolved, kMaxTrials / 2 + 1, NoiseModel{}, 1, {}, std::nullopt};
+  try {
+    RunTrialBatches({half, half}, 1, count);
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK_THAT(e.what(), Catch::Matchers::Contains("more than 1000000 trials"));
+  }
+  CHECK(calls == 0);
+  CHECK_THROWS_WITH(RunTrials(unsolved, kMaxTrials + 1, NoiseModel{}, 1),
+                    Catch::Matchers::Contains("from 1 to 1000000"));
+}
+
 TEST_CASE("trials on several threads report exactly what one thread does", "[simulation][threads]") {
   // The aluminium foil carton's pick at paper noise, seed 7: trials 0 and 3 fail (the
   // pivot slides), 1 and 2 succeed, so every field of a failure is compared.

@@ -64,6 +64,12 @@ struct TrialFailure {
   std::string message;   ///< what happened, one line
 };
 
+/// The most trials RunTrials or RunTrialBatches run in one call (all batches together):
+/// each keeps a small result (about 64 bytes, a message only when it fails) until the
+/// report is assembled, so 1e6 trials need under 100 MB; at a few seconds a trial they
+/// run for weeks. More is refused before anything is allocated or run.
+inline constexpr int kMaxTrials = 1'000'000;
+
 /// What a batch of trials found.
 struct TrialsReport {
   int trials = 0;
@@ -84,7 +90,8 @@ int TrialThreads(int threads, int jobs);
 /// alone and the report is assembled in trial order, so it is the same for any
 /// number of threads. `progress(done, trials)` is called on the calling thread after
 /// each finished trial, done = 1, 2, ..., trials. Throws InputError for a plan that is
-/// not solved; an exception in a trial stops the others and is rethrown here.
+/// not solved, and for trials outside [1, kMaxTrials]; an exception in a trial stops
+/// the others and is rethrown here.
 TrialsReport RunTrials(const Plan& plan, int trials, const NoiseModel& noise, std::uint64_t seed,
                        const SimulationSettings& settings = {},
                        const std::function<void(int, int)>& progress = nullptr, int threads = 0);

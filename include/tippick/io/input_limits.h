@@ -1,0 +1,82 @@
+#pragma once
+/// The physical and practical ranges tippick accepts from its input files (scene, arm,
+/// suite, surface files) and from the command line, each named once with its unit and
+/// why (docs/spec/cli.md, "Limits"; docs/spec/object-format.md). A value outside its
+/// range is refused when read, naming the file and field (or the flag), instead of
+/// failing later inside a planner, a trajectory or the simulation.
+
+#include <cstddef>
+
+#include "tippick/simulation/monte_carlo.h"
+
+namespace tippick::input_limits {
+
+// --- scene files -----------------------------------------------------------------
+
+/// m: the largest |x| or |y| of a scene vertex and of start_x. A tabletop scene spans
+/// decimetres (the bundled ones 0.2 m, the arm's reach 0.05 m); 10 m is fifty times
+/// that and keeps the spacing of doubles (2e-15 m at 10 m) far below the planners'
+/// 1e-9 m tolerances. The OMPL state-space bounds are built from these coordinates:
+/// at 1e16 m they lose every digit and OMPL throws.
+inline constexpr double kMaxSceneCoordinate = 10.0;
+
+/// Vertices of one scene obstacle. The OMPL planners test each motion against every
+/// obstacle edge; measured on 2 cores (docs/decisions.md, 2026-12-22): a plan with an
+/// obstacle of 1 000 vertices takes about as long as without, 10 000 a few seconds,
+/// 100 000 over 100 s. 2 000 keeps a plan's collision work within a few seconds.
+inline constexpr std::size_t kMaxObstacleVertices = 2'000;
+
+/// Obstacles in one scene, and vertices in all of them together (the same bound).
+inline constexpr std::size_t kMaxObstacles = 1'000;
+inline constexpr std::size_t kMaxSceneVertices = 20'000;
+
+// --- arm files -------------------------------------------------------------------
+
+/// m: link_a, finger1_offset, a base point and reach_tolerance: a tabletop arm, within
+/// the scene's coordinates.
+inline constexpr double kMaxArmLength = kMaxSceneCoordinate;
+
+/// rad: |min| and |max| of a joint: two turns either way. A joint beyond that winds
+/// its cables; and the planners sample the whole range, so a range of 1e300 rad
+/// leaves no sample near the useful angles.
+inline constexpr double kMaxJointAngle = 4.0 * 3.141592653589793;
+
+/// rad/s and rad/s^2: joint speed and acceleration limits. The minimum keeps a
+/// trajectory over a joint range (at most 8 pi rad) under a day and its samples at
+/// the default 100 Hz under the trajectory's sample cap; the maximum is far above any
+/// motor (a direct-drive motor turns at a few hundred rad/s).
+inline constexpr double kMinJointSpeed = 1e-3;
+inline constexpr double kMaxJointSpeed = 1e4;
+inline constexpr double kMinJointAcceleration = 1e-3;
+inline constexpr double kMaxJointAcceleration = 1e6;
+
+// --- the command line ------------------------------------------------------------
+
+/// s: `plan --time`, in (0, kMaxPlanTime]. Eleven days; beyond about 9.2e9 s the
+/// planner's clock overflows and the search stops at once.
+inline constexpr double kMaxPlanTime = 1e6;
+
+/// `simulate --trials` in [1, kMaxTrials] (monte_carlo.h keeps one small result per trial).
+inline constexpr int kMaxTrials = tippick::kMaxTrials;
+
+/// `simulate --threads` in [0, kMaxThreads] (0: one per core).
+inline constexpr int kMaxThreads = 256;
+
+/// `bench --shard I/N`: N in [1, kMaxShards].
+inline constexpr long long kMaxShards = 1'000'000;
+
+/// Hz: `trajectory --rate` in [kMinRate, kMaxRate]. 10 kHz is a fast motor controller;
+/// with the trajectory's cap of 10 million samples it leaves 1000 s of motion.
+inline constexpr double kMinRate = 1.0;
+inline constexpr double kMaxRate = 1e4;
+
+/// End-effector limits of `trajectory`: --max-speed (m/s), --max-accel (m/s^2),
+/// --max-angular-speed (rad/s), --max-angular-accel (rad/s^2) are at least these. A
+/// plan's path is well under 1 m and 10 rad, so the slowest motion they allow lasts
+/// under a few hours; at 1e-300 the interval times round to zero.
+inline constexpr double kMinLinearSpeed = 1e-4;
+inline constexpr double kMinLinearAcceleration = 1e-4;
+inline constexpr double kMinAngularSpeed = 1e-3;
+inline constexpr double kMinAngularAcceleration = 1e-3;
+
+}  // namespace tippick::input_limits
