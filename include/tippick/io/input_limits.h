@@ -20,13 +20,14 @@ namespace tippick::input_limits {
 /// at 1e16 m they lose every digit and OMPL throws.
 inline constexpr double kMaxSceneCoordinate = 10.0;
 
-/// Vertices of one scene obstacle. The OMPL planners test each motion against every
-/// obstacle edge; measured on 2 cores (docs/decisions.md, 2026-12-22): a plan with an
-/// obstacle of 1 000 vertices takes about as long as without, 10 000 a few seconds,
-/// 100 000 over 100 s. 2 000 keeps a plan's collision work within a few seconds.
+/// Vertices of one scene obstacle. Planning time grows with the square of an
+/// obstacle's vertex count; measured on 2 shared cores (docs/decisions.md,
+/// 2026-12-22): 2 000 vertices add under 0.5 s to a plan, 10 000 took 7 to 10 s,
+/// 100 000 over 100 s. 2 000 keeps one obstacle's share of a plan under a second.
 inline constexpr std::size_t kMaxObstacleVertices = 2'000;
 
-/// Obstacles in one scene, and vertices in all of them together (the same bound).
+/// Obstacles in one scene, and vertices in all of them together: ten obstacles of
+/// 2 000 vertices planned in 2.5 s (analytic) and 3.2 s (ompl:RRT).
 inline constexpr std::size_t kMaxObstacles = 1'000;
 inline constexpr std::size_t kMaxSceneVertices = 20'000;
 
