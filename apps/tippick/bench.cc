@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "tippick/errors.h"
 #include "tippick/io/bench_suite_file.h"
+#include "tippick/io/input_limits.h"
 #include "tippick/planning/benchmark.h"
 #include "tippick/planning/ompl_planner.h"
 
@@ -24,20 +25,29 @@ struct BenchOptions {
   std::uint64_t seed = 1;
 };
 
-// "I/N" with 1 <= I <= N.
+// "I/N" with 1 <= I <= N <= kMaxShards, both whole decimal numbers.
 std::pair<int, int> ParseShard(const std::string& text) {
-  int i = 0, n = 0;
-  char tail = 0;
-  if (std::sscanf(text.c_str(), "%d/%d%c", &i, &n, &tail) != 2 || n < 1 || i < 1 || i > n) {
-    throw CLI::ValidationError("--shard", "expected I/N with 1 <= I <= N, got '" + text + "'");
+  const auto number = [](const std::string& digits, long long& value) {
+    if (digits.empty() || digits.size() > 7 || digits.find_first_not_of("0123456789") != std::string::npos) return false;
+    value = std::stoll(digits);
+    return true;
+  };
+  const std::size_t slash = text.find('/');
+  long long i = 0, n = 0;
+  const bool ok = slash != std::string::npos && number(text.substr(0, slash), i) &&
+                  number(text.substr(slash + 1), n) && n >= 1 && n <= input_limits::kMaxShards && i >= 1 && i <= n;
+  if (!ok) {
+    throw CLI::ValidationError("--shard", "expected I/N with 1 <= I <= N <= " + std::to_string(input_limits::kMaxShards) +
+                                              ", got '" + text + "'");
   }
-  return {i, n};
+  return {static_cast<int>(i), static_cast<int>(n)};
 }
 
 int RunBench(const BenchOptions& o) {
   const auto [shard, shards] = ParseShard(o.shard);
   const BenchSuite suite = ReadBenchSuiteFile(o.suite);
-  const SurfaceTable surfaces = BundledSurfaces();
+  // Every case's files are checked before anything is written or run.
+  const std::vector<PlanningProblem> problems = LoadBenchCases(suite, BundledSurfaces());
   MakeFolder(o.output);
   SeedOmplOnce(o.seed);
   SetOmplConsole(false);
@@ -49,7 +59,7 @@ int RunBench(const BenchOptions& o) {
   for (std::size_t k = 0; k < suite.cases.size(); ++k) {
     if (static_cast<int>(k % shards) != shard - 1) continue;
     const BenchCase& c = suite.cases[k];
-    const PlanningProblem problem = LoadBenchCase(c, surfaces);
+    const PlanningProblem& problem = problems[k];
     const std::string log = o.output + "/" + c.name + ".log";
     ++done;
     const BenchProgress progress = [&](const std::string& planner, int run, int runs) {

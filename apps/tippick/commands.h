@@ -3,6 +3,7 @@
 // stores its exit code; errors in input are thrown as tippick::InputError.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -50,6 +51,11 @@ void RegisterBench(CLI::App& app, int& exit_code);
 /// `tippick simulate PLAN.json [--trials N] [--noise SPEC] [--seed S] [--json]`, or
 /// `tippick simulate --suite SUITE.yaml -o DIR`.
 void RegisterSimulate(CLI::App& app, int& exit_code);
+
+/// A file-name option given as '' is a usage error (it would otherwise be ignored).
+inline void RequireFileName(const std::optional<std::string>& value, const char* flag) {
+  if (value && value->empty()) throw CLI::ValidationError(flag, "needs a file name, got ''");
+}
 
 /// Creates a folder (one level) unless it exists; throws InputError(kUnreadable).
 void MakeFolder(const std::string& path);

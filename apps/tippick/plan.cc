@@ -12,6 +12,7 @@
 #include "commands.h"
 #include "tippick/errors.h"
 #include "tippick/io/arm_file.h"
+#include "tippick/io/input_limits.h"
 #include "tippick/io/object_file.h"
 #include "tippick/io/plan_file.h"
 #include "tippick/io/scene_file.h"
@@ -48,8 +49,8 @@ struct PlanOptions {
   std::optional<std::uint64_t> seed;
   std::string output;
   std::string svg;
-  std::string scene;
-  std::string arm;
+  std::optional<std::string> scene;
+  std::optional<std::string> arm;
   bool place = false;
   bool allow_squeeze = false;
   bool json = false;
@@ -74,9 +75,12 @@ int RunPlan(const PlanOptions& o) {
   if (!planner) throw CLI::ValidationError("--planner", "unknown planner '" + o.planner + "' (see --list-planners)");
   const bool analytic = planner->analytic();
   const std::string& ompl_name = planner->ompl;
-  if (!(std::isfinite(o.time_limit) && o.time_limit > 0.0)) {
-    throw CLI::ValidationError("--time", "must be a number of seconds > 0");
+  if (!(std::isfinite(o.time_limit) && o.time_limit > 0.0 && o.time_limit <= input_limits::kMaxPlanTime)) {
+    throw CLI::ValidationError("--time", "must be a number of seconds in (0, " + Shown(input_limits::kMaxPlanTime) +
+                                             "], got " + Shown(o.time_limit));
   }
+  RequireFileName(o.scene, "--scene");
+  RequireFileName(o.arm, "--arm");
   if (!o.delta) throw CLI::RequiredError("--delta");
   if (!(std::isfinite(*o.delta) && *o.delta > 0.0)) ThrowInvalidData("--delta must be a finite distance > 0 m");
   if (!(std::isfinite(o.finger_radius) && o.finger_radius >= 0.0)) {
@@ -92,6 +96,9 @@ int RunPlan(const PlanOptions& o) {
     ThrowInvalidData("--lift-height must be a height from 0.005 to 1 m");
   }
   if (!(o.hold_stiffness > 0.0)) ThrowInvalidData("--hold-stiffness must be a stiffness > 0 N m/rad (inf: rigid)");
+  if (o.rest_edge && *o.rest_edge < 0) {
+    ThrowInvalidData("--rest-edge must be an edge index >= 0 (see inspect), got " + std::to_string(*o.rest_edge));
+  }
   const SurfaceTable surfaces = BundledSurfaces();
   const ObjectModel object = ReadObjectFile(o.object_path, surfaces);
 
@@ -110,8 +117,8 @@ int RunPlan(const PlanOptions& o) {
   }
   problem.rest_edge = o.rest_edge.value_or(object.rest_edge.value_or(-1));
   problem.task = o.place ? Task::kPlace : Task::kPick;
-  if (!o.scene.empty()) problem.scene = ReadSceneFile(o.scene);
-  if (!o.arm.empty()) problem.arm = ReadArmFile(o.arm);
+  if (o.scene) problem.scene = ReadSceneFile(*o.scene);
+  if (o.arm) problem.arm = ReadArmFile(*o.arm);
 
   AnalyticPlanInfo info;
   Plan plan;

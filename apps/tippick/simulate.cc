@@ -18,6 +18,7 @@
 #include "commands.h"
 #include "tippick/errors.h"
 #include "tippick/io/bench_suite_file.h"
+#include "tippick/io/input_limits.h"
 #include "tippick/io/plan_file.h"
 #include "tippick/io/simulation_report.h"
 #include "tippick/planning/analytic_planner.h"
@@ -103,8 +104,8 @@ int RunOnePlan(const SimulateOptions& o, const NoiseModel& noise, int trials) {
       if (bar) ShowProgress("trials", done, total);
     }).front();
   } catch (const InputError& e) {
-    if (o.trajectory.empty()) throw;
-    throw InputError(e.kind(), o.trajectory + ": " + e.what());
+    // The library does not know the file; the user needs it in the message.
+    throw InputError(e.kind(), (o.trajectory.empty() ? o.plan : o.trajectory) + ": " + e.what());
   }
   if (bar) ClearProgress();
   if (o.json) {
@@ -210,7 +211,8 @@ int RunSuite(const SimulateOptions& o, const NoiseModel& noise, int trials) {
     if (std::filesystem::exists(beside)) reference = beside.string();
   }
   const std::vector<std::optional<PaperRow>> paper = PaperRows(suite, reference);
-  const SurfaceTable surfaces = BundledSurfaces();
+  // Every case's files are checked before anything is written or run.
+  const std::vector<PlanningProblem> problems = LoadBenchCases(suite, BundledSurfaces());
   MakeFolder(o.output);
   // Candidates: --planner alone, or with --screen every planner of the suite.
   const std::vector<std::string> planners = o.screen > 0 ? suite.planners : std::vector<std::string>{o.planner};
@@ -230,7 +232,7 @@ int RunSuite(const SimulateOptions& o, const NoiseModel& noise, int trials) {
     row.task = c.task;
     row.surface = c.surface.value_or(c.mu_ground ? "mu=" + std::to_string(*c.mu_ground) : "object's");
     row.paper = paper[k];
-    PlanningProblem problem = LoadBenchCase(c, surfaces);
+    PlanningProblem problem = problems[k];
     if (o.max_grip_force) problem.gripper.max_grip_force = *o.max_grip_force;
     const Candidate chosen =
         ChoosePlan(problem, planners, o.screen, noise, o.seed + kCaseSeedStride * k, Settings(o), o.threads, o.allow_squeeze);
@@ -300,10 +302,15 @@ int RunSuite(const SimulateOptions& o, const NoiseModel& noise, int trials) {
 
 int RunSimulate(const SimulateOptions& o) {
   if (o.plan.empty() == o.suite.empty()) throw CLI::ValidationError("PLAN", "give either a plan file or --suite SUITE");
-  if (o.trials && *o.trials < 1) throw CLI::ValidationError("--trials", "must be >= 1");
+  if (o.trials && (*o.trials < 1 || *o.trials > input_limits::kMaxTrials)) {
+    throw CLI::ValidationError("--trials", "must be from 1 to " + std::to_string(input_limits::kMaxTrials));
+  }
   if (o.screen < 0) throw CLI::ValidationError("--screen", "must be >= 0");
   if (o.screen > 0 && o.suite.empty()) throw CLI::ValidationError("--screen", "needs --suite");
-  if (o.threads < 0) throw CLI::ValidationError("--threads", "must be >= 0 (0: one per core)");
+  if (o.threads < 0 || o.threads > input_limits::kMaxThreads) {
+    throw CLI::ValidationError("--threads", "must be from 0 to " + std::to_string(input_limits::kMaxThreads) +
+                                                " (0: one per core)");
+  }
   if (!(o.time_scale >= 1.0 && o.time_scale <= 100.0)) throw CLI::ValidationError("--time-scale", "must be in [1, 100]");
   // Plausible arms. The scene itself refuses a mount too stiff for the simulation's
   // timestep at the plan's finger distance (exit 65; docs/simulation.md).

@@ -12,6 +12,7 @@
 #include "commands.h"
 #include "tippick/errors.h"
 #include "tippick/io/arm_file.h"
+#include "tippick/io/input_limits.h"
 #include "tippick/io/plan_file.h"
 
 namespace tippick::cli {
@@ -19,15 +20,20 @@ namespace {
 
 struct TrajectoryOptions {
   std::string plan_path;
-  std::string arm_path;
+  std::optional<std::string> arm_path;
   std::string output;
   double rate_hz = 100.0;
   EndEffectorLimits limits;
 };
 
-// A limit given on the command line (none given: infinity, no limit).
-void CheckPositive(double value, const char* flag, const char* unit) {
-  if (!(value > 0.0)) ThrowInvalidData(std::string(flag) + " must be > 0 " + unit);
+// A limit given on the command line (none given: infinity, no limit): at least
+// `least` (input_limits.h), so the motion's times stay representable.
+void CheckLimit(double value, double least, const char* flag, const char* unit) {
+  if (!(value >= least)) {
+    char text[128];
+    std::snprintf(text, sizeof text, " must be >= %g %s (> 0), got %g", least, unit, value);
+    ThrowInvalidData(flag + std::string(text));
+  }
 }
 
 std::string Fixed(double value, int digits) {
@@ -37,14 +43,20 @@ std::string Fixed(double value, int digits) {
 }
 
 int RunTrajectory(const TrajectoryOptions& o) {
-  CheckPositive(o.rate_hz, "--rate", "Hz");
-  CheckPositive(o.limits.max_linear_speed, "--max-speed", "m/s");
-  CheckPositive(o.limits.max_linear_acceleration, "--max-accel", "m/s^2");
-  CheckPositive(o.limits.max_angular_speed, "--max-angular-speed", "rad/s");
-  CheckPositive(o.limits.max_angular_acceleration, "--max-angular-accel", "rad/s^2");
+  namespace lim = input_limits;
+  if (!(o.rate_hz >= lim::kMinRate && o.rate_hz <= lim::kMaxRate)) {
+    char text[128];
+    std::snprintf(text, sizeof text, "--rate must be from %g to %g Hz, got %g", lim::kMinRate, lim::kMaxRate, o.rate_hz);
+    ThrowInvalidData(text);
+  }
+  CheckLimit(o.limits.max_linear_speed, lim::kMinLinearSpeed, "--max-speed", "m/s");
+  CheckLimit(o.limits.max_linear_acceleration, lim::kMinLinearAcceleration, "--max-accel", "m/s^2");
+  CheckLimit(o.limits.max_angular_speed, lim::kMinAngularSpeed, "--max-angular-speed", "rad/s");
+  CheckLimit(o.limits.max_angular_acceleration, lim::kMinAngularAcceleration, "--max-angular-accel", "rad/s^2");
+  RequireFileName(o.arm_path, "--arm");
   const Plan plan = ReadPlanFile(o.plan_path);
   std::optional<DdArm> arm;
-  if (!o.arm_path.empty()) arm = ReadArmFile(o.arm_path);
+  if (o.arm_path) arm = ReadArmFile(*o.arm_path);
 
   PlanTrajectory timed;
   try {

@@ -76,6 +76,7 @@ BenchSuite ParseSuite(const std::string& text, const std::string& path) {
   if (!root.IsMap()) top.Fail("expected a mapping with name, time, runs, planners and cases");
   top.OnlyKeys({"name", "time", "runs", "memory", "planners", "cases"});
   BenchSuite suite;
+  suite.path = path;
   suite.name = ReadIdentifier(top.Required("name"));
   if (top.Has("time")) suite.time = top.Child("time").Positive("s");
   if (top.Has("runs")) {
@@ -111,9 +112,12 @@ BenchSuite ParseSuite(const std::string& text, const std::string& path) {
 
 }  // namespace
 
-BenchSuite ReadBenchSuiteFile(const std::string& path) {
-  const std::string text = io::ReadSmallTextFile(path, kMaxSuiteBytes, "suite file");
+BenchSuite ParseBenchSuiteYaml(const std::string& text, const std::string& path) {
   return io::GuardedParse(path, "suite file", [&] { return ParseSuite(text, path); });
+}
+
+BenchSuite ReadBenchSuiteFile(const std::string& path) {
+  return ParseBenchSuiteYaml(io::ReadSmallTextFile(path, kMaxSuiteBytes, "a suite file"), path);
 }
 
 PlanningProblem LoadBenchCase(const BenchCase& c, const SurfaceTable& surfaces) {
@@ -124,15 +128,42 @@ PlanningProblem LoadBenchCase(const BenchCase& c, const SurfaceTable& surfaces) 
     problem.mu_ground = *c.mu_ground;
   } else if (c.surface) {
     const auto it = surfaces.find(*c.surface);
-    if (it == surfaces.end()) ThrowInvalidData("case " + c.name + ": unknown surface '" + *c.surface + "'");
+    if (it == surfaces.end()) {
+      std::string known;
+      for (const auto& [key, value] : surfaces) known += (known.empty() ? "" : ", ") + key;
+      ThrowInvalidData("surface: unknown surface '" + *c.surface + "' (known: " + known + ")");
+    }
     problem.mu_ground = it->second;
   } else {
     problem.mu_ground = object.mu_ground.value_or(problem.mu_ground);
   }
+  if (c.rest_edge) {
+    const std::vector<RestingEdge> resting = StableRestingEdges(object.polygon, object.com);
+    const bool stable = std::any_of(resting.begin(), resting.end(), [&](const RestingEdge& r) { return r.index == *c.rest_edge; });
+    if (!stable) {
+      ThrowInvalidData("rest_edge: edge " + std::to_string(*c.rest_edge) + " is not a stable resting edge of " +
+                       c.object + " (see tippick inspect)");
+    }
+  }
   problem.rest_edge = c.rest_edge.value_or(object.rest_edge.value_or(-1));
   problem.task = c.task;
   if (c.scene) problem.scene = ReadSceneFile(*c.scene);
+  ValidateProblem(problem);
   return problem;
+}
+
+std::vector<PlanningProblem> LoadBenchCases(const BenchSuite& suite, const SurfaceTable& surfaces) {
+  std::vector<PlanningProblem> problems;
+  problems.reserve(suite.cases.size());
+  for (std::size_t k = 0; k < suite.cases.size(); ++k) {
+    const BenchCase& c = suite.cases[k];
+    try {
+      problems.push_back(LoadBenchCase(c, surfaces));
+    } catch (const InputError& e) {
+      throw InputError(e.kind(), suite.path + ": cases[" + std::to_string(k) + "] (" + c.name + "): " + e.what());
+    }
+  }
+  return problems;
 }
 
 }  // namespace tippick

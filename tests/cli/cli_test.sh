@@ -212,6 +212,94 @@ expect 0 "" -- simulate --suite "$tmp/one.yaml" --noise none --max-grip-force 5 
 grep -q 'not in the simulation.s rates: 1 picking and 0 placing cases' "$tmp/sim_grip/one_simulation.md" \
   || { echo "FAIL: the suite report does not count the case without a plan"; failures=$((failures + 1)); }
 
+# Limits (docs/spec/cli.md, "Limits"): flags out of range are refused before any work,
+# naming the flag; the bounds themselves are accepted.
+expect 64 "--time,1e+06" -- plan "$BC" --delta 0.06 --planner ompl:RRT --time 9.3e9
+expect 64 "--time" -- plan "$BC" --delta 0.06 --planner ompl:RRT --time 1000001
+expect 0 "" -- plan "$BC" --delta 0.06 --planner ompl:RRT --time 1e6
+expect 64 "--scene,file name" -- plan "$BC" --delta 0.06 --scene ''
+expect 64 "--arm,file name" -- plan "$BC" --delta 0.06 --planner ompl:RRT --arm ''
+expect 64 "--arm,file name" -- trajectory "$tmp/plan.json" --arm '' -o "$tmp/empty_arm.csv"
+[ ! -e "$tmp/empty_arm.csv" ] || { echo "FAIL: trajectory --arm '' wrote its output"; failures=$((failures + 1)); }
+expect 65 "--rest-edge,-2" -- plan "$BC" --delta 0.06 --rest-edge -2
+expect 64 "--shard,1000000,1/99999999999" -- bench data/benchmarks/smoke.yaml -o "$tmp/bench_shard" --shard 1/99999999999
+expect 64 "--shard" -- bench data/benchmarks/smoke.yaml -o "$tmp/bench_shard" --shard 1/2x
+expect 64 "--shard" -- bench data/benchmarks/smoke.yaml -o "$tmp/bench_shard" --shard -1/2
+[ ! -e "$tmp/bench_shard" ] || { echo "FAIL: a bad --shard created the output folder"; failures=$((failures + 1)); }
+printf 'name: quick\nruns: 1\nplanners: [analytic]\ncases: [{object: %s/data/objects/cylinder.yaml, delta: 0.0505, surface: rubber}]\n' "$SRC" >"$tmp/quick.yaml"
+# Shard 1000000 of 1000000 holds no case of a one-case suite: it runs nothing.
+expect 0 "" -- bench "$tmp/quick.yaml" -o "$tmp/bench_last_shard" --shard 1000000/1000000
+[ ! -s "$tmp/out" ] && [ -z "$(ls "$tmp/bench_last_shard")" ] \
+  || { echo "FAIL: shard 1000000/1000000 of one case ran something"; failures=$((failures + 1)); }
+expect 64 "--trials,1000000" -- simulate "$tmp/sim_plan.json" --trials 1000000000
+expect 64 "--trials,1000000" -- simulate "$tmp/sim_plan.json" --trials 1000001
+expect 64 "--threads,256" -- simulate "$tmp/sim_plan.json" --threads 257 --noise none
+expect 0 "" -- simulate "$tmp/sim_plan.json" --threads 256 --noise none
+expect 65 "--rate,10000" -- trajectory "$tmp/sim_plan.json" -o "$tmp/t.csv" --rate 1e9
+expect 65 "--rate" -- trajectory "$tmp/sim_plan.json" -o "$tmp/t.csv" --rate 0.5
+expect 0 "" -- trajectory "$tmp/sim_plan.json" -o "$tmp/t.csv" --rate 10000
+expect 65 "--max-speed,0.0001" -- trajectory "$tmp/sim_plan.json" -o "$tmp/t.csv" --max-speed 1e-300
+expect 65 "--max-accel,0.0001" -- trajectory "$tmp/sim_plan.json" -o "$tmp/t.csv" --max-accel 1e-300
+expect 65 "--max-angular-speed,0.001" -- trajectory "$tmp/sim_plan.json" -o "$tmp/t.csv" --max-angular-speed 1e-300
+expect 65 "--max-angular-accel,0.001" -- trajectory "$tmp/sim_plan.json" -o "$tmp/t.csv" --max-angular-accel -1
+expect 0 "" -- trajectory "$tmp/sim_plan.json" -o "$tmp/t.csv" --max-speed 0.001 --rate 1
+
+# Scene, arm, suite and surface files: every error names the file and the field.
+printf 'start_x: 1e16\n' >"$tmp/far_start.yaml"
+expect 65 "far_start.yaml,start_x,10 m" -- plan "$BC" --delta 0.06 --planner ompl:RRT --scene "$tmp/far_start.yaml"
+printf 'obstacles:\n  - name: far\n    polygon: [[0.1, 0], [0.2, 0], [0.2, 1e16]]\n' >"$tmp/far_vertex.yaml"
+expect 65 "far_vertex.yaml,obstacles[0].polygon[2][1],10 m" -- plan "$BC" --delta 0.06 --scene "$tmp/far_vertex.yaml"
+python3 -c 'import math,sys; n=int(sys.argv[1]); print("obstacles:\n  - name: round\n    polygon: [%s]" % ", ".join("[%.6f, %.6f]" % (0.3 + 0.05 * math.cos(2 * math.pi * k / n), 0.05 + 0.05 * math.sin(2 * math.pi * k / n)) for k in range(n)))' 2001 >"$tmp/many_vertices.yaml"
+expect 65 "many_vertices.yaml,obstacles[0].polygon,2001 vertices,2000" -- plan "$BC" --delta 0.06 --scene "$tmp/many_vertices.yaml"
+python3 -c 'import math,sys; n=int(sys.argv[1]); print("obstacles:\n  - name: round\n    polygon: [%s]" % ", ".join("[%.6f, %.6f]" % (0.3 + 0.05 * math.cos(2 * math.pi * k / n), 0.05 + 0.05 * math.sin(2 * math.pi * k / n)) for k in range(n)))' 2000 >"$tmp/cap_vertices.yaml"
+expect 0 "" -- plan "$BC" --delta 0.06 --scene "$tmp/cap_vertices.yaml"
+printf 'start_x: 0\nstart_x: 0.05\n' >"$tmp/dup_scene.yaml"
+expect 65 "dup_scene.yaml,line 2,start_x,duplicate key" -- plan "$BC" --delta 0.06 --scene "$tmp/dup_scene.yaml"
+printf 'obstacles:\n  - name: "wall \377"\n    polygon: [[0.1, 0], [0.2, 0], [0.2, 0.1]]\n' >"$tmp/bytes_scene.yaml"
+expect 65 "bytes_scene.yaml,obstacles[0].name,UTF-8" -- plan "$BC" --delta 0.06 --scene "$tmp/bytes_scene.yaml"
+printf 'obstacles:\n  - name: "wall\\tleft"\n    polygon: [[0.1, 0], [0.2, 0], [0.2, 0.1]]\n' >"$tmp/tab_scene.yaml"
+expect 65 "tab_scene.yaml,obstacles[0].name,control" -- plan "$BC" --delta 0.06 --scene "$tmp/tab_scene.yaml"
+mkfifo "$tmp/fifo.yaml"
+expect 66 "fifo.yaml,not a regular file,FIFO" -- plan "$BC" --delta 0.06 --scene "$tmp/fifo.yaml"
+expect 66 "fifo.yaml,not a regular file" -- plan "$CYL" --delta 0.0505 --planner ompl:RRT --arm "$tmp/fifo.yaml"
+expect 66 "/dev/zero,not a regular file,device" -- plan "$BC" --delta 0.06 --scene /dev/zero
+expect 66 "data/scenes,not a regular file,directory" -- plan "$BC" --delta 0.06 --scene data/scenes
+expect 66 "/dev/zero,not a regular file" -- inspect /dev/zero
+expect 66 "/dev/zero,not a regular file" -- bench /dev/zero -o "$tmp/bench_dev"
+expect 66 "fifo.yaml,not a regular file" -- simulate "$tmp/sim_plan.json" --trajectory "$tmp/fifo.yaml"
+sed 's/^link_a: .*/link_a: 0.05\nlink_a: 0.06/' data/arms/dd_arm.yaml >"$tmp/dup_arm.yaml"
+expect 65 "dup_arm.yaml,link_a,duplicate key" -- plan "$CYL" --delta 0.0505 --planner ompl:RRT --arm "$tmp/dup_arm.yaml"
+sed 's/^link_a: .*/link_a: 1e300/' data/arms/dd_arm.yaml >"$tmp/long_arm.yaml"
+expect 65 "long_arm.yaml,link_a,10 m" -- plan "$CYL" --delta 0.0505 --planner ompl:RRT --arm "$tmp/long_arm.yaml"
+sed 's/theta1: {min: 0.0, max: 3.141592653589793, max_speed: 1.0/theta1: {min: 0.0, max: 3.141592653589793, max_speed: 1e-300/' data/arms/dd_arm.yaml >"$tmp/slow_arm.yaml"
+expect 65 "slow_arm.yaml,joints.theta1.max_speed,0.001" -- trajectory "$tmp/arm_plan.json" --arm "$tmp/slow_arm.yaml" -o "$tmp/slow.csv"
+sed 's/theta2: {min: -3.141592653589793/theta2: {min: -1e300/' data/arms/dd_arm.yaml >"$tmp/wide_arm.yaml"
+expect 65 "wide_arm.yaml,joints.theta2.min,rad" -- trajectory "$tmp/arm_plan.json" --arm "$tmp/wide_arm.yaml" -o "$tmp/wide.csv"
+printf 'name: s\nname: t\nplanners: [analytic]\ncases: [{object: x.yaml, delta: 0.06}]\n' >"$tmp/dup_suite.yaml"
+expect 65 "dup_suite.yaml,line 2,name,duplicate key" -- bench "$tmp/dup_suite.yaml" -o "$tmp/bench_dup"
+mkdir -p "$tmp/surfaces_dup"
+printf 'surfaces:\n  rubber: {mu: 0.9}\n  rubber: {mu: 0.1}\n' >"$tmp/surfaces_dup/surfaces.yaml"
+export TIPPICK_DATA_DIR="$tmp/surfaces_dup"
+expect 65 "surfaces.yaml,surfaces.rubber,duplicate key" -- inspect "$BC" --delta 0.06
+unset TIPPICK_DATA_DIR
+
+# A suite is checked whole, every case's files too, before its first case runs: a bad
+# last case fails at once, naming the suite, the case and the file; nothing is written.
+{ printf 'name: late\nruns: 1\nplanners: [analytic]\ncases:\n'
+  printf '  - {object: %s/data/objects/cylinder.yaml, delta: 0.0505, surface: rubber}\n' "$SRC"
+  printf '  - {name: last_one, object: no_such_object.yaml, delta: 0.05}\n'; } >"$tmp/late.yaml"
+expect 66 "late.yaml,cases[1],last_one,no_such_object.yaml,no such file" -- bench "$tmp/late.yaml" -o "$tmp/bench_late"
+[ ! -s "$tmp/out" ] && [ ! -e "$tmp/bench_late" ] \
+  || { echo "FAIL: bench ran or wrote something before finding the bad last case"; failures=$((failures + 1)); }
+expect 66 "late.yaml,cases[1],last_one,no_such_object.yaml" -- simulate --suite "$tmp/late.yaml" --noise none -o "$tmp/sim_late"
+[ ! -s "$tmp/out" ] && [ ! -e "$tmp/sim_late" ] \
+  || { echo "FAIL: simulate --suite ran or wrote something before finding the bad last case"; failures=$((failures + 1)); }
+sed 's/{name: last_one, object: no_such_object.yaml, delta: 0.05}/{name: icy, object: ..\/..\/cylinder.yaml, delta: 0.05, surface: ice_rink}/' "$tmp/late.yaml" | sed "s|\.\./\.\./cylinder.yaml|$SRC/data/objects/cylinder.yaml|" >"$tmp/icy.yaml"
+expect 65 "icy.yaml,cases[1],icy,surface,ice_rink" -- bench "$tmp/icy.yaml" -o "$tmp/bench_icy"
+[ ! -e "$tmp/bench_icy" ] || { echo "FAIL: bench wrote before finding the unknown surface"; failures=$((failures + 1)); }
+sed 's/surface: ice_rink/rest_edge: 9999/' "$tmp/icy.yaml" >"$tmp/edge.yaml"
+expect 65 "edge.yaml,cases[1],icy,rest_edge,9999" -- simulate --suite "$tmp/edge.yaml" --noise none -o "$tmp/sim_edge"
+
 # Bad inputs: tests/cli/bad_inputs.txt lists FILE CODE KEYWORD per line.
 while read -r file code keyword; do
   # keywords may contain spaces: everything after the exit code

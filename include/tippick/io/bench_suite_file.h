@@ -26,6 +26,7 @@ struct BenchCase {
 };
 
 struct BenchSuite {
+  std::string path;            ///< the suite file, as given (messages name it)
   std::string name;            ///< [A-Za-z0-9_-]+
   double time = 1.0;           ///< s per run, > 0
   int runs = 10;               ///< per planner and case, >= 1
@@ -38,9 +39,20 @@ struct BenchSuite {
 /// file, kInvalidData naming the field for anything else, e.g. an unknown planner).
 BenchSuite ReadBenchSuiteFile(const std::string& path);
 
+/// Parses a suite document as ReadBenchSuiteFile does; `path` names it in messages and
+/// its folder is where the cases' relative paths resolve.
+BenchSuite ParseBenchSuiteYaml(const std::string& text, const std::string& path);
+
 /// The planning problem of a case: reads its object (and scene) file and resolves
 /// the friction as `tippick plan` does (mu_ground, else the surface, else the
-/// object file's; mu_finger, else the object file's). Throws InputError.
+/// object file's; mu_finger, else the object file's); a rest_edge must be a stable
+/// resting edge of the object. Throws InputError.
 PlanningProblem LoadBenchCase(const BenchCase& c, const SurfaceTable& surfaces);
+
+/// Every case's problem, in order: all their files are read and checked before any
+/// case runs, so that a bad last case is found at once, not after the others ran. An
+/// error keeps its kind (a missing object file: kUnreadable) and names the suite file,
+/// the case and its place: "SUITE: cases[K] (NAME): ...".
+std::vector<PlanningProblem> LoadBenchCases(const BenchSuite& suite, const SurfaceTable& surfaces);
 
 }  // namespace tippick
