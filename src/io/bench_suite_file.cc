@@ -5,6 +5,7 @@
 
 #include "io/yaml_field.h"
 #include "tippick/errors.h"
+#include "tippick/io/input_limits.h"
 #include "tippick/io/scene_file.h"
 #include "tippick/planning/ompl_planner.h"
 
@@ -78,7 +79,13 @@ BenchSuite ParseSuite(const std::string& text, const std::string& path) {
   BenchSuite suite;
   suite.path = path;
   suite.name = ReadIdentifier(top.Required("name"));
-  if (top.Has("time")) suite.time = top.Child("time").Positive("s");
+  if (top.Has("time")) {
+    suite.time = top.Child("time").Positive("s");
+    if (suite.time > input_limits::kMaxPlanTime) {
+      top.Child("time").Fail("must be at most " + std::to_string(static_cast<long>(input_limits::kMaxPlanTime)) +
+                             " s per run, as plan --time");
+    }
+  }
   if (top.Has("runs")) {
     suite.runs = top.Child("runs").Integer();
     if (suite.runs < 1) top.Child("runs").Fail("must be >= 1");

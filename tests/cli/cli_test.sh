@@ -277,6 +277,8 @@ sed 's/theta2: {min: -3.141592653589793/theta2: {min: -1e300/' data/arms/dd_arm.
 expect 65 "wide_arm.yaml,joints.theta2.min,rad" -- trajectory "$tmp/arm_plan.json" --arm "$tmp/wide_arm.yaml" -o "$tmp/wide.csv"
 printf 'name: s\nname: t\nplanners: [analytic]\ncases: [{object: x.yaml, delta: 0.06}]\n' >"$tmp/dup_suite.yaml"
 expect 65 "dup_suite.yaml,line 2,name,duplicate key" -- bench "$tmp/dup_suite.yaml" -o "$tmp/bench_dup"
+sed 's/^runs: 1$/time: 1e10/' "$tmp/quick.yaml" >"$tmp/slow_suite.yaml"
+expect 65 "slow_suite.yaml,time,1000000" -- bench "$tmp/slow_suite.yaml" -o "$tmp/bench_slow"
 mkdir -p "$tmp/surfaces_dup"
 printf 'surfaces:\n  rubber: {mu: 0.9}\n  rubber: {mu: 0.1}\n' >"$tmp/surfaces_dup/surfaces.yaml"
 export TIPPICK_DATA_DIR="$tmp/surfaces_dup"
