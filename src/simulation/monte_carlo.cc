@@ -172,6 +172,11 @@ NoiseModel ParseNoiseSpec(const std::string& spec) {
     }
     if (value < 0) ThrowInvalidData("--noise: " + name + " must be >= 0");
     if (field->relative && value >= 1) ThrowInvalidData("--noise: " + name + " is a fraction and must be < 1");
+    if (!field->relative && value > kMaxNoiseOffset) {
+      char bound[96];
+      std::snprintf(bound, sizeof bound, " is an offset and must be at most %g m, got %g", kMaxNoiseOffset, value);
+      ThrowInvalidData("--noise: " + name + bound);
+    }
     out.*field->value = value;
   }
   return out;

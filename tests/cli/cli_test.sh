@@ -233,6 +233,9 @@ expect 0 "" -- bench "$tmp/quick.yaml" -o "$tmp/bench_last_shard" --shard 100000
   || { echo "FAIL: shard 1000000/1000000 of one case ran something"; failures=$((failures + 1)); }
 expect 64 "--trials,1000000" -- simulate "$tmp/sim_plan.json" --trials 1000000000
 expect 64 "--trials,1000000" -- simulate "$tmp/sim_plan.json" --trials 1000001
+expect 65 "--noise,com,0.05 m" -- simulate "$tmp/sim_plan.json" --noise com=1e300
+expect 65 "--noise,finger,0.05 m" -- simulate "$tmp/sim_plan.json" --noise paper,finger=0.051
+expect 0 "" -- simulate "$tmp/sim_plan.json" --noise com=0,finger=0.0 --trials 1
 expect 64 "--threads,256" -- simulate "$tmp/sim_plan.json" --threads 257 --noise none
 expect 0 "" -- simulate "$tmp/sim_plan.json" --threads 256 --noise none
 expect 65 "--rate,10000" -- trajectory "$tmp/sim_plan.json" -o "$tmp/t.csv" --rate 1e9
@@ -249,9 +252,13 @@ printf 'start_x: 1e16\n' >"$tmp/far_start.yaml"
 expect 65 "far_start.yaml,start_x,10 m" -- plan "$BC" --delta 0.06 --planner ompl:RRT --scene "$tmp/far_start.yaml"
 printf 'obstacles:\n  - name: far\n    polygon: [[0.1, 0], [0.2, 0], [0.2, 1e16]]\n' >"$tmp/far_vertex.yaml"
 expect 65 "far_vertex.yaml,obstacles[0].polygon[2][1],10 m" -- plan "$BC" --delta 0.06 --scene "$tmp/far_vertex.yaml"
-python3 -c 'import math,sys; n=int(sys.argv[1]); print("obstacles:\n  - name: round\n    polygon: [%s]" % ", ".join("[%.6f, %.6f]" % (0.3 + 0.05 * math.cos(2 * math.pi * k / n), 0.05 + 0.05 * math.sin(2 * math.pi * k / n)) for k in range(n)))' 2001 >"$tmp/many_vertices.yaml"
+# circle_scene N: a scene of one round obstacle of N vertices, 0.3 m right of the object.
+circle_scene() {
+  python3 -c 'import math,sys; n=int(sys.argv[1]); print("obstacles:\n  - name: round\n    polygon: [%s]" % ", ".join("[%.6f, %.6f]" % (0.3 + 0.05 * math.cos(2 * math.pi * k / n), 0.05 + 0.05 * math.sin(2 * math.pi * k / n)) for k in range(n)))' "$1"
+}
+circle_scene 2001 >"$tmp/many_vertices.yaml"
 expect 65 "many_vertices.yaml,obstacles[0].polygon,2001 vertices,2000" -- plan "$BC" --delta 0.06 --scene "$tmp/many_vertices.yaml"
-python3 -c 'import math,sys; n=int(sys.argv[1]); print("obstacles:\n  - name: round\n    polygon: [%s]" % ", ".join("[%.6f, %.6f]" % (0.3 + 0.05 * math.cos(2 * math.pi * k / n), 0.05 + 0.05 * math.sin(2 * math.pi * k / n)) for k in range(n)))' 2000 >"$tmp/cap_vertices.yaml"
+circle_scene 2000 >"$tmp/cap_vertices.yaml"
 expect 0 "" -- plan "$BC" --delta 0.06 --scene "$tmp/cap_vertices.yaml"
 printf 'start_x: 0\nstart_x: 0.05\n' >"$tmp/dup_scene.yaml"
 expect 65 "dup_scene.yaml,line 2,start_x,duplicate key" -- plan "$BC" --delta 0.06 --scene "$tmp/dup_scene.yaml"

@@ -60,6 +60,9 @@ inline constexpr double kMaxPlanTime = 1e6;
 /// `simulate --trials` in [1, kMaxTrials] (monte_carlo.h keeps one small result per trial).
 inline constexpr int kMaxTrials = tippick::kMaxTrials;
 
+/// m: `simulate --noise` com and finger at most this (monte_carlo.h says why).
+inline constexpr double kMaxNoiseOffset = tippick::kMaxNoiseOffset;
+
 /// `simulate --threads` in [0, kMaxThreads] (0: one per core).
 inline constexpr int kMaxThreads = 256;
 

@@ -64,6 +64,12 @@ struct TrialFailure {
   std::string message;   ///< what happened, one line
 };
 
+/// m: the largest `com` and `finger` noise (ParseNoiseSpec): 5 cm, about half the
+/// objects' width and seventeen times the paper's 3 mm. Beyond it a CoM leaves the
+/// object (at 1e300 m MuJoCo refused the inertia, exit 70) and a finger misses it
+/// by more than its size (at 1e300 m the replay never ended).
+inline constexpr double kMaxNoiseOffset = 0.05;
+
 /// The most trials RunTrials or RunTrialBatches run in one call (all batches together):
 /// each keeps a small result (about 64 bytes, a message only when it fails) until the
 /// report is assembled, so 1e6 trials need under 100 MB; at a few seconds a trial they
