@@ -1,0 +1,4 @@
+name: "arm€"
+link_a: .nan
+base: [.inf, 0]
+joints: []

@@ -1,0 +1,28 @@
+# The 2-DOF direct-drive arm of the seed paper (Sec. V-A, Fig. 5) as tippick reads
+# it (docs/arm-format.md): a parallelogram five-bar linkage, two collinear motor
+# axes at the base B, no gearbox. Link a (M1, theta1) carries the end-effector pin J;
+# the end-effector turns with M2 (theta2) through the parallelogram; finger 1 is at J.
+#
+# From the paper: the motors, their 0.5 N m torque limit, the controllers, 12-bit
+# (4096 counts/rev) position sensing, the +/-20 % torque estimate, the serial link,
+# and that the motor axis sat at the tipping pivot (or 5 to 35 mm off it).
+# ESTIMATED, not in the paper: link_a, the joint ranges, speed and acceleration
+# limits. Measure your arm and replace them.
+name: dd_arm
+link_a: 0.05            # m, ESTIMATE: motor axis to the pin J (finger 1)
+finger1_offset: [0.0, 0.0]  # m, finger 1 from J in the end-effector frame
+phi_offset: 0.0         # rad: end-effector angle phi = theta2 + phi_offset
+base: first_pole        # the motor axis at the first tip's pole; or [x, y] in metres
+reach_tolerance: 0.001  # m: finger 1 may be this far off the circle of radius link_a
+joints:
+  # ESTIMATES. theta1 in [0, pi] keeps link a above the table when the axis sits on
+  # it; 1 rad/s and 4 rad/s^2 are quasistatic rates, far below what the motors can do.
+  theta1: {min: 0.0, max: 3.141592653589793, max_speed: 1.0, max_acceleration: 4.0}
+  theta2: {min: -3.141592653589793, max: 3.141592653589793, max_speed: 1.0, max_acceleration: 4.0}
+motors:
+  model: iPower GBM6212H-150T
+  controller: IQinetics IQ-MC-17-15-24C-H
+  link: FTDI USB to serial UART
+  torque_limit: 0.5          # N m per motor (paper)
+  counts_per_revolution: 4096  # 12-bit position sensing (paper)
+  torque_error: 0.2          # torque from current readings, +/-20 % (paper)

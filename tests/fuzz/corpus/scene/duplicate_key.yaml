@@ -1,0 +1,2 @@
+start_x: 0
+start_x: 0.5

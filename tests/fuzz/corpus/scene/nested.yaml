@@ -1,0 +1,1 @@
+obstacles: [{name: deep, polygon: [[[[[[[[[[0]]]]]]]]]]}]

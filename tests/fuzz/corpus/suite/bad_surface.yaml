@@ -1,0 +1,3 @@
+name: s
+planners: [analytic, analytic]
+cases: [{object: ../objects/cylinder.yaml, delta: 0.05, surface: ice}]
