@@ -117,7 +117,20 @@ int RunPlan(const PlanOptions& o) {
   }
   problem.rest_edge = o.rest_edge.value_or(object.rest_edge.value_or(-1));
   problem.task = o.place ? Task::kPlace : Task::kPick;
-  if (o.scene) problem.scene = ReadSceneFile(*o.scene);
+  if (problem.rest_edge >= 0) {
+    const std::vector<RestingEdge> resting = StableRestingEdges(object.polygon, object.com);
+    std::string stable;
+    for (const RestingEdge& r : resting) stable += (stable.empty() ? "" : ", ") + std::to_string(r.index);
+    if (std::none_of(resting.begin(), resting.end(), [&](const RestingEdge& r) { return r.index == problem.rest_edge; })) {
+      ThrowInvalidData((o.rest_edge ? std::string("--rest-edge: ") : o.object_path + ": rest_edge: ") + "edge " +
+                       std::to_string(problem.rest_edge) + " is not a stable resting edge of " + o.object_path +
+                       " (stable: " + (stable.empty() ? std::string("none") : stable) + ")");
+    }
+  }
+  if (o.scene) {
+    problem.scene = ReadSceneFile(*o.scene);
+    CheckSceneStart(problem, *o.scene);
+  }
   if (o.arm) problem.arm = ReadArmFile(*o.arm);
 
   AnalyticPlanInfo info;

@@ -154,8 +154,11 @@ PlanningProblem LoadBenchCase(const BenchCase& c, const SurfaceTable& surfaces) 
   }
   problem.rest_edge = c.rest_edge.value_or(object.rest_edge.value_or(-1));
   problem.task = c.task;
-  if (c.scene) problem.scene = ReadSceneFile(*c.scene);
   ValidateProblem(problem);
+  if (c.scene) {
+    problem.scene = ReadSceneFile(*c.scene);
+    CheckSceneStart(problem, *c.scene);
+  }
   return problem;
 }
 

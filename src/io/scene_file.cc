@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "io/yaml_field.h"
+#include "planning/start_edges.h"
 #include "tippick/errors.h"
 #include "tippick/io/input_limits.h"
 
@@ -117,6 +118,17 @@ Scene ParseScene(const std::string& text, const std::string& name) {
 
 Scene ParseSceneYaml(const std::string& text, const std::string& name) {
   return io::GuardedParse(name, "scene file", [&] { return ParseScene(text, name); });
+}
+
+void CheckSceneStart(const PlanningProblem& problem, const std::string& scene_path) {
+  if (problem.scene.obstacles.empty()) return;
+  try {
+    quasistatic::StartEdges(problem, CollisionWorld(problem.scene));
+  } catch (const InputError& e) {
+    std::string what = e.what();
+    if (what.rfind("scene: ", 0) == 0) what = "obstacles: " + what.substr(7);
+    throw InputError(e.kind(), scene_path + ": " + what);
+  }
 }
 
 Scene ReadSceneFile(const std::string& path) {

@@ -88,7 +88,7 @@ expect 0 "" -- plan "$BC" --delta 0.06 --scene data/scenes/wall_left.yaml -o "$t
 grep -q '"direction": "cw"' "$tmp/wall.json" || { echo "FAIL: a wall on the left should make the pick tip clockwise"; failures=$((failures + 1)); }
 expect 1 "" -- plan "$BC" --delta 0.06 --scene data/scenes/bin.yaml
 printf 'obstacles:\n  - name: inside\n    polygon: [[0, 0], [0.01, 0], [0.01, 0.01], [0, 0.01]]\n' >"$tmp/overlap.yaml"
-expect 65 "overlaps" -- plan "$BC" --delta 0.06 --scene "$tmp/overlap.yaml"
+expect 65 "overlap.yaml,obstacles,inside,overlaps" -- plan "$BC" --delta 0.06 --scene "$tmp/overlap.yaml"
 expect 66 "" -- plan "$BC" --delta 0.06 --scene no/such/scene.yaml
 expect 1 "" -- verify "$tmp/none.json"
 expect 0 "" -- verify "$tmp/plan.json" --json
@@ -222,6 +222,7 @@ expect 64 "--arm,file name" -- plan "$BC" --delta 0.06 --planner ompl:RRT --arm 
 expect 64 "--arm,file name" -- trajectory "$tmp/plan.json" --arm '' -o "$tmp/empty_arm.csv"
 [ ! -e "$tmp/empty_arm.csv" ] || { echo "FAIL: trajectory --arm '' wrote its output"; failures=$((failures + 1)); }
 expect 65 "--rest-edge,-2" -- plan "$BC" --delta 0.06 --rest-edge -2
+expect 65 "--rest-edge,edge 9,stable" -- plan "$BC" --delta 0.06 --rest-edge 9
 expect 64 "--shard,1000000,1/99999999999" -- bench data/benchmarks/smoke.yaml -o "$tmp/bench_shard" --shard 1/99999999999
 expect 64 "--shard" -- bench data/benchmarks/smoke.yaml -o "$tmp/bench_shard" --shard 1/2x
 expect 64 "--shard" -- bench data/benchmarks/smoke.yaml -o "$tmp/bench_shard" --shard -1/2
@@ -308,6 +309,9 @@ expect 65 "icy.yaml,cases[1],icy,surface,ice_rink" -- bench "$tmp/icy.yaml" -o "
 [ ! -e "$tmp/bench_icy" ] || { echo "FAIL: bench wrote before finding the unknown surface"; failures=$((failures + 1)); }
 sed 's/surface: ice_rink/rest_edge: 9999/' "$tmp/icy.yaml" >"$tmp/edge.yaml"
 expect 65 "edge.yaml,cases[1],icy,rest_edge,9999" -- simulate --suite "$tmp/edge.yaml" --noise none -o "$tmp/sim_edge"
+sed "s|rest_edge: 9999|scene: $tmp/overlap.yaml|" "$tmp/edge.yaml" >"$tmp/blocked.yaml"
+expect 65 "blocked.yaml,cases[1],icy,overlap.yaml,obstacles,overlaps" -- bench "$tmp/blocked.yaml" -o "$tmp/bench_blocked"
+[ ! -e "$tmp/bench_blocked" ] || { echo "FAIL: bench wrote before finding the blocked start"; failures=$((failures + 1)); }
 
 # Bad inputs: tests/cli/bad_inputs.txt lists FILE CODE KEYWORD per line.
 while read -r file code keyword; do
