@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "io/yaml_field.h"
 #include "tippick/errors.h"
 
 namespace tippick {
@@ -143,6 +144,33 @@ TEST_CASE("scene limits, duplicate keys and bad text are refused naming the fiel
   for (int k = 0; k < 2001; ++k) many += (k ? ", [" : "[") + std::to_string(0.5 + 0.1 * std::cos(k * 0.00314)) + ", " +
                                           std::to_string(0.1 + 0.1 * std::sin(k * 0.00314)) + "]";
   CHECK_THAT(ParseError(many + "]\n"), Contains("obstacles[0].polygon: 2001 vertices; an obstacle has at most 2000"));
+}
+
+TEST_CASE("UTF-8 as the YAML readers check it: well-formed sequences only", "[scene][yaml]") {
+  CHECK(io::IsValidUtf8(""));
+  CHECK(io::IsValidUtf8("plain ASCII"));
+  CHECK(io::IsValidUtf8("\xc3\xa0 \xe2\x82\xac \xf0\x9f\x98\x80"));  // U+00E0, U+20AC, U+1F600
+  CHECK(io::IsValidUtf8("\xf4\x8f\xbf\xbf"));                        // U+10FFFF, the last code point
+  CHECK_FALSE(io::IsValidUtf8("\xff"));                                 // never a UTF-8 byte
+  CHECK_FALSE(io::IsValidUtf8("\x80"));                                 // a continuation byte alone
+  CHECK_FALSE(io::IsValidUtf8("\xc3"));                                 // truncated
+  CHECK_FALSE(io::IsValidUtf8("\xe2\x82"));                             // truncated
+  CHECK_FALSE(io::IsValidUtf8("\xc0\xaf"));                             // overlong '/'
+  CHECK_FALSE(io::IsValidUtf8("\xe0\x80\xaf"));                         // overlong '/'
+  CHECK_FALSE(io::IsValidUtf8("\xed\xa0\x80"));                         // a surrogate, U+D800
+  CHECK_FALSE(io::IsValidUtf8("\xf4\x90\x80\x80"));                     // U+110000
+}
+
+TEST_CASE("an alias bomb is refused by the node count, not expanded", "[scene][yaml]") {
+  // Ten levels of ten aliases each name 1e10 vertices in a few hundred bytes.
+  std::string text = "a0: &a0 [0.1, 0.1]\n";
+  for (int level = 1; level <= 10; ++level) {
+    const std::string prev = "*a" + std::to_string(level - 1);
+    text += "a" + std::to_string(level) + ": &a" + std::to_string(level) + " [";
+    for (int k = 0; k < 10; ++k) text += (k ? ", " : "") + prev;
+    text += "]\n";
+  }
+  CHECK_THAT(ParseError(text), Contains("more than 2000000 YAML nodes"));
 }
 
 TEST_CASE("a missing scene file is unreadable, not bad data", "[scene]") {
