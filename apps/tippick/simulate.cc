@@ -205,6 +205,11 @@ void WriteText(const std::string& path, const std::string& text) {
 int RunSuite(const SimulateOptions& o, const NoiseModel& noise, int trials) {
   if (o.output.empty()) throw CLI::RequiredError("-o (the report folder, with --suite)");
   const BenchSuite suite = ReadBenchSuiteFile(o.suite);
+  // All cases' trials run in one pool: refuse too many now, not after planning them all.
+  if (static_cast<long long>(trials) * static_cast<long long>(suite.cases.size()) > input_limits::kMaxTrials) {
+    throw CLI::ValidationError("--trials", std::to_string(trials) + " trials x " + std::to_string(suite.cases.size()) +
+                                               " cases is more than " + std::to_string(input_limits::kMaxTrials));
+  }
   std::string reference = o.reference;
   if (reference.empty()) {
     const std::filesystem::path beside = std::filesystem::path(o.suite).parent_path() / (suite.name + "_paper.csv");
@@ -305,7 +310,9 @@ int RunSimulate(const SimulateOptions& o) {
   if (o.trials && (*o.trials < 1 || *o.trials > input_limits::kMaxTrials)) {
     throw CLI::ValidationError("--trials", "must be from 1 to " + std::to_string(input_limits::kMaxTrials));
   }
-  if (o.screen < 0) throw CLI::ValidationError("--screen", "must be >= 0");
+  if (o.screen < 0 || o.screen > input_limits::kMaxTrials) {
+    throw CLI::ValidationError("--screen", "must be from 0 to " + std::to_string(input_limits::kMaxTrials));
+  }
   if (o.screen > 0 && o.suite.empty()) throw CLI::ValidationError("--screen", "needs --suite");
   if (o.threads < 0 || o.threads > input_limits::kMaxThreads) {
     throw CLI::ValidationError("--threads", "must be from 0 to " + std::to_string(input_limits::kMaxThreads) +

@@ -234,6 +234,10 @@ expect 0 "" -- bench "$tmp/quick.yaml" -o "$tmp/bench_last_shard" --shard 100000
   || { echo "FAIL: shard 1000000/1000000 of one case ran something"; failures=$((failures + 1)); }
 expect 64 "--trials,1000000" -- simulate "$tmp/sim_plan.json" --trials 1000000000
 expect 64 "--trials,1000000" -- simulate "$tmp/sim_plan.json" --trials 1000001
+printf 'name: twice\nplanners: [analytic]\ncases: [{object: %s/data/objects/cylinder.yaml, delta: 0.0505}, {name: again, object: %s/data/objects/cylinder.yaml, delta: 0.0505}]\n' "$SRC" "$SRC" >"$tmp/twice.yaml"
+expect 64 "--trials,2 cases,1000000" -- simulate --suite "$tmp/twice.yaml" --trials 600000 -o "$tmp/sim_twice"
+[ ! -e "$tmp/sim_twice" ] || { echo "FAIL: simulate --suite planned before refusing its trials"; failures=$((failures + 1)); }
+expect 64 "--screen,1000000" -- simulate --suite "$tmp/twice.yaml" --screen 1000001 -o "$tmp/sim_twice"
 expect 65 "--noise,com,0.05 m" -- simulate "$tmp/sim_plan.json" --noise com=1e300
 expect 65 "--noise,finger,0.05 m" -- simulate "$tmp/sim_plan.json" --noise paper,finger=0.051
 expect 0 "" -- simulate "$tmp/sim_plan.json" --noise com=0,finger=0.0 --trials 1
