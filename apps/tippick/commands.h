@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <ostream>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -84,6 +85,11 @@ Plan ReadPlanForReplay(const std::string& path, bool unverified, std::ostream& n
 /// type, read "010" as octal and saturate past 2^64 - 1: this passes decimal digits only,
 /// leading zeros dropped (give it with ->transform, which may change the text).
 CLI::Validator SeedValidator();
+
+/// A file-name option given as '' is a usage error (it would otherwise be ignored).
+inline void RequireFileName(const std::optional<std::string>& value, const char* flag) {
+  if (value && value->empty()) throw CLI::ValidationError(flag, "needs a file name, got ''");
+}
 
 /// Creates a folder (one level) unless it exists; throws InputError(kUnreadable).
 void MakeFolder(const std::string& path);
