@@ -321,15 +321,9 @@ expect_signal() {
     sed 's/^/  stderr: /' "$tmp/err" | tail -3
   fi
 }
-# A trajectory of nearly 10 million rows (the cap) takes many seconds to write: the
-# signal comes while the CSV is streamed; the old file stays, no temporary file is left.
-expect 0 "" -- trajectory "$tmp/plan.json" -o "$tmp/short.csv"
-rate=$(sed -n 's/.* samples over \([0-9.]*\) s .*/\1/p' "$tmp/out" | awk '{ printf "%d", 9.9e6 / $1 }')
-printf 'old trajectory\n' >"$tmp/long.csv"
-cp "$tmp/long.csv" "$tmp/old_long.csv"
-expect_signal INT 130 trajectory "$tmp/plan.json" --rate "$rate" -o "$tmp/long.csv"
-cmp -s "$tmp/long.csv" "$tmp/old_long.csv" || fail "an interrupted trajectory -o changed the old file"
-no_leftovers "$tmp" "an interrupted trajectory"
+# (A trajectory is not interrupted here: with --rate capped at 1e4 Hz a bundled plan's
+# CSV is written in well under the 2 s the signal waits; that an interrupted or failed
+# trajectory -o keeps the old file is checked on the full disk above.)
 # A bench whose searches cannot succeed (a wall on each side) runs its full time per run.
 printf 'name: slow\ntime: 5\nruns: 20\nplanners: [ompl:RRT]\ncases: [{object: %s/data/objects/beverage_container.yaml, delta: 0.06, scene: %s/data/scenes/bin.yaml}]\n' "$SRC" "$SRC" > "$tmp/slow.yaml"
 for sig in INT TERM; do
