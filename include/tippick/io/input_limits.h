@@ -7,6 +7,7 @@
 
 #include <cstddef>
 
+#include "tippick/planning/limits.h"
 #include "tippick/simulation/monte_carlo.h"
 
 namespace tippick::input_limits {
@@ -17,8 +18,9 @@ namespace tippick::input_limits {
 /// decimetres (the bundled ones 0.2 m, the arm's reach 0.05 m); 10 m is fifty times
 /// that and keeps the spacing of doubles (2e-15 m at 10 m) far below the planners'
 /// 1e-9 m tolerances. The OMPL state-space bounds are built from these coordinates:
-/// at 1e16 m they lose every digit and OMPL throws.
-inline constexpr double kMaxSceneCoordinate = 10.0;
+/// at 1e16 m they lose every digit and OMPL throws. The same bound as a plan's
+/// coordinates (limits::kCoordinate), so that every scene can be planned in.
+inline constexpr double kMaxSceneCoordinate = limits::kCoordinate.hi;
 
 /// Vertices of one scene obstacle. Planning time grows with the square of an
 /// obstacle's vertex count; measured on 2 shared cores (docs/decisions.md,
