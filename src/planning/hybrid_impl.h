@@ -194,9 +194,8 @@ struct Model::Impl {
   // other standing off.
   void RecordTip(Trace* trace, const Vec3& pose, const Fingers& f, double margin) const;
 
-  // Waypoints of a turn of the gripper about the holder from trace->turn to `to`, at
-  // most max_travel of finger travel apart, the object still.
-  int TurnSteps(double from, double to) const;
+  // Records a turn of the gripper about the holder from trace->turn to `to`, the
+  // object still (Recorder::TurnIdle).
   void TurnIdle(Trace* trace, const Vec3& pose, const Fingers& f, double to) const;
 
   // The gripper's turn about finger `holder` (0, 1) that stands the other off its face

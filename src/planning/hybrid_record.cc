@@ -66,10 +66,6 @@ void Model::Impl::RecordTip(Trace* trace, const Vec3& pose, const Fingers& f, do
   Record(trace, pose, f, w[0], w[1], trace->holder == 0 ? Phase::kOnlyFinger1 : Phase::kOnlyFinger2, margin);
 }
 
-int Model::Impl::TurnSteps(double from, double to) const {
-  return static_cast<int>(std::ceil(std::abs(to - from) * problem.gripper.delta / options.max_travel));
-}
-
 void Model::Impl::TurnIdle(Trace* trace, const Vec3& pose, const Fingers& f, double to) const {
   const double margin = HolderMargin(f, trace->holder, pose);
   trace->TurnIdle(to, problem.gripper.delta, options.max_travel, [&] { RecordTip(trace, pose, f, margin); });
@@ -98,7 +94,7 @@ void Model::Impl::StandOff(Trace* trace, const State& s, const State& next, cons
   const int holder = *chosen;
   const std::optional<double>& turn = turns[static_cast<std::size_t>(holder)];
   if (!turn) return;
-  const int steps = TurnSteps(0.0, *turn);
+  const int steps = TurnWaypoints(0.0, *turn, problem.gripper.delta, options.max_travel);
   for (int k = 1; k <= steps; ++k) {
     if (!StandoffClear(s, pose, f, holder, *turn * k / steps)) return;
   }

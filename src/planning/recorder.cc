@@ -26,12 +26,16 @@ void Recorder::Record(const Vec3& pose, const std::array<Vec2, 2>& fingers_W,
 
 void Recorder::TurnIdle(double to, double delta, double max_travel, const std::function<void()>& record) {
   const double from = turn;
-  const int n = static_cast<int>(std::ceil(std::abs(to - from) * delta / max_travel));
+  const int n = TurnWaypoints(from, to, delta, max_travel);
   for (int k = 1; k <= n; ++k) {
     turn = k == n ? to : from + (to - from) * k / n;
     record();
   }
   turn = to;
+}
+
+int TurnWaypoints(double from, double to, double delta, double max_travel) {
+  return static_cast<int>(std::ceil(std::abs(to - from) * delta / max_travel));
 }
 
 std::array<Vec2, 2> StandingOff(const std::array<Vec2, 2>& fingers_W, int holder, double turn) {

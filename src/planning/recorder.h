@@ -43,6 +43,11 @@ class Recorder {
   void TurnIdle(double to, double delta, double max_travel, const std::function<void()>& record);
 };
 
+/// How many waypoints a turn of the gripper from `from` to `to` (rad) about a holding
+/// finger records: the idle finger, `delta` from the holder, moves at most max_travel
+/// between them.
+int TurnWaypoints(double from, double to, double delta, double max_travel);
+
 /// fingers_W with the idle finger (not `holder`) turned by `turn` about the holder.
 std::array<Vec2, 2> StandingOff(const std::array<Vec2, 2>& fingers_W, int holder, double turn);
 
