@@ -122,6 +122,10 @@ tippick_module(simulation
   src/simulation/monte_carlo.cc
 )
 target_link_libraries(tippick_simulation PUBLIC Eigen3::Eigen PRIVATE mujoco::mujoco nlohmann_json::nlohmann_json Threads::Threads)
+tippick_module(hardware
+  src/hardware/iquart.cc
+)
+target_link_libraries(tippick_hardware PUBLIC Eigen3::Eigen)
 tippick_module(io
   src/io/yaml_field.cc
   src/io/object_file.cc
@@ -246,6 +250,7 @@ if(TIPPICK_BUILD_TESTS)
     tests/simulation/monte_carlo_test.cc
     tests/simulation/trajectory_replay_test.cc
     tests/golden/replay_golden_test.cc
+    tests/hardware/iquart_test.cc
   )
   target_link_libraries(tippick_tests PRIVATE tippick Catch2::Catch2 CGAL::CGAL)
   # The tests reach the library's private headers (src/) as Box2D's tests do.

@@ -19,6 +19,7 @@ MODULES = {
     "trajectory": ({"geometry", "mechanics", "kinematics", "planning"}, {"Eigen"}),
     "simulation": ({"geometry", "mechanics", "kinematics", "planning", "trajectory"},
                    {"Eigen", "mujoco", "nlohmann"}),
+    "hardware": ({"geometry", "kinematics", "simulation"}, {"Eigen"}),
     "io": ({"geometry", "mechanics", "kinematics", "planning", "trajectory", "simulation"},
            {"Eigen", "yaml-cpp", "nlohmann"}),
 }
