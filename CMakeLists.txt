@@ -124,6 +124,8 @@ tippick_module(simulation
 target_link_libraries(tippick_simulation PUBLIC Eigen3::Eigen PRIVATE mujoco::mujoco nlohmann_json::nlohmann_json Threads::Threads)
 tippick_module(hardware
   src/hardware/iquart.cc
+  src/hardware/clock.cc
+  src/hardware/serial_port.cc
 )
 target_link_libraries(tippick_hardware PUBLIC Eigen3::Eigen)
 tippick_module(io
@@ -152,7 +154,7 @@ target_include_directories(tippick
 target_link_libraries(tippick
   PUBLIC Eigen3::Eigen
   PRIVATE CGAL::CGAL yaml-cpp nlohmann_json::nlohmann_json ${POLYCLIPPING_LIBRARY} fcl ${TIPPICK_OMPL_LIBRARY} mujoco::mujoco
-          Threads::Threads)
+          Threads::Threads util)
 set_target_properties(tippick PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 function(tippick_warnings target)
@@ -251,6 +253,7 @@ if(TIPPICK_BUILD_TESTS)
     tests/simulation/trajectory_replay_test.cc
     tests/golden/replay_golden_test.cc
     tests/hardware/iquart_test.cc
+    tests/hardware/serial_port_test.cc
   )
   target_link_libraries(tippick_tests PRIVATE tippick Catch2::Catch2 CGAL::CGAL)
   # The tests reach the library's private headers (src/) as Box2D's tests do.
