@@ -126,6 +126,9 @@ tippick_module(hardware
   src/hardware/iquart.cc
   src/hardware/clock.cc
   src/hardware/serial_port.cc
+  src/hardware/event_log.cc
+  src/hardware/motor_bus.cc
+  src/hardware/arm_driver.cc
 )
 target_link_libraries(tippick_hardware PUBLIC Eigen3::Eigen)
 tippick_module(io
@@ -254,6 +257,8 @@ if(TIPPICK_BUILD_TESTS)
     tests/golden/replay_golden_test.cc
     tests/hardware/iquart_test.cc
     tests/hardware/serial_port_test.cc
+    tests/hardware/motor_bus_test.cc
+    tests/hardware/arm_driver_test.cc
   )
   target_link_libraries(tippick_tests PRIVATE tippick Catch2::Catch2 CGAL::CGAL)
   # The tests reach the library's private headers (src/) as Box2D's tests do.
