@@ -92,9 +92,9 @@ struct ArmState {
 class ArmDriver {
  public:
   /// A broken line: of the latest frames (at least kBrokenLineFrames of them, good or
-  /// bad), more than half refused. A sound line at 115200 baud refuses none in hours; a
-  /// loose ground, a wrong baud rate or a second talker garbles nearly every frame. One
-  /// state request brings 6 frames, so this looks at about the last three.
+  /// bad), more than half refused. On a sound line a refused frame is a rare bit error;
+  /// a wrong baud rate, a loose ground or a second talker garbles nearly every frame.
+  /// One state request brings 6 replies, so the window spans about three requests.
   static constexpr int kBrokenLineFrames = 16;
   /// How often CoastAll() repeats its coasts, so that one lost frame does not matter.
   static constexpr int kCoastRepeats = 3;
