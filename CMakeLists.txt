@@ -245,6 +245,7 @@ if(TIPPICK_BUILD_TESTS)
     tests/simulation/replay_test.cc
     tests/simulation/monte_carlo_test.cc
     tests/simulation/trajectory_replay_test.cc
+    tests/simulation/arm_physics_test.cc
     tests/golden/replay_golden_test.cc
   )
   target_link_libraries(tippick_tests PRIVATE tippick Catch2::Catch2 CGAL::CGAL)

@@ -41,6 +41,83 @@ void CheckSettings(const SimulationSettings& s) {
                      "and spacing and rotation stiffness non-negative");
 }
 
+bool Finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
+
+void CheckArm(const ArmSpec& a) {
+  const DdArm& k = a.arm;
+  if (!(k.link_a > 0) || !std::isfinite(k.link_a) || !(a.delta >= 0) || !std::isfinite(a.delta) ||
+      !Finite(k.p_WB) || !Finite(k.p_JF1_E) || !std::isfinite(k.phi_offset) || !Finite(a.q0) ||
+      !Finite(a.finger_offset_E[0]) || !Finite(a.finger_offset_E[1]) || !Finite(a.end_effector_com_E))
+    ThrowInvalidData("simulation: arm: link length must be positive, delta non-negative, positions and angles finite");
+  if (!(k.motors.torque_limit > 0) || !std::isfinite(k.motors.torque_limit))
+    ThrowInvalidData("simulation: arm: motor torque limit must be positive and finite");
+  if (!(a.link_mass > 0) || !(a.end_effector_mass > 0) || !(a.end_effector_inertia > 0) || !(a.rotor_inertia >= 0) ||
+      !(a.damping >= 0) || !std::isfinite(a.link_mass + a.end_effector_mass + a.end_effector_inertia +
+                                          a.rotor_inertia + a.damping))
+    ThrowInvalidData("simulation: arm: masses and inertia must be positive, rotor inertia and damping non-negative");
+}
+
+// A finger: a capsule across the plane, `thickness` either side, centred at plane point
+// c of its body.
+void FingerGeom(std::ostream& x, const std::string& indent, std::size_t i, const Vec2& c, double radius,
+                double thickness) {
+  x << indent << "<geom name=\"finger" << i << "\" type=\"capsule\" fromto=\""
+    << Vec3Text(c.x(), -thickness, c.y()) << " " << Vec3Text(c.x(), thickness, c.y()) << "\" size=\""
+    << Num(radius) << "\" contype=\"0\" conaffinity=\"0\"/>\n";
+}
+
+// The arm's bodies: link_a about B (hinge theta1, M1's rotor and friction on it), the
+// end-effector at J (hinge psi, so phi = theta1 + psi; M2's rotor in its inertia about
+// the hinge axis) with the finger geoms. Nothing of it collides but the fingers, through
+// the scene's contact pairs.
+void ArmBodies(std::ostream& x, const ArmSpec& a, double radius, double thickness) {
+  const DdArm& k = a.arm;
+  const double l = k.link_a;
+  const double rod = a.link_mass * l * l / 12;
+  const double thin = a.link_mass * 0.005 * 0.005 / 2;  // about the rod's own axis, 5 mm radius
+  x << "    <body name=\"" << kArmLink << "\" pos=\"" << Vec3Text(k.p_WB.x(), 0, k.p_WB.y()) << "\">\n";
+  x << "      <joint name=\"" << kArmTheta1 << "\" type=\"hinge\" axis=\"0 -1 0\" limited=\"false\" armature=\""
+    << Num(a.rotor_inertia) << "\" damping=\"" << Num(a.damping) << "\"/>\n";
+  x << "      <inertial pos=\"" << Vec3Text(l / 2, 0, 0) << "\" mass=\"" << Num(a.link_mass) << "\" diaginertia=\""
+    << Vec3Text(thin, rod, rod) << "\"/>\n";
+  x << "      <geom name=\"" << kArmLink << "\" type=\"capsule\" fromto=\"0 0 0 " << Vec3Text(l, 0, 0)
+    << "\" size=\"0.004\" contype=\"0\" conaffinity=\"0\"/>\n";
+  x << "      <body name=\"" << kArmEndEffector << "\" pos=\"" << Vec3Text(l, 0, 0) << "\">\n";
+  x << "        <joint name=\"" << kArmPsi << "\" type=\"hinge\" axis=\"0 -1 0\" limited=\"false\"/>\n";
+  // Only the out-of-plane axis turns; the others equal it to keep MuJoCo's triangle
+  // inequality whatever the estimates.
+  const double spin = a.end_effector_inertia + a.rotor_inertia;
+  x << "        <inertial pos=\"" << Vec3Text(a.end_effector_com_E.x(), 0, a.end_effector_com_E.y()) << "\" mass=\""
+    << Num(a.end_effector_mass) << "\" diaginertia=\"" << Vec3Text(spin, spin, spin) << "\"/>\n";
+  const Vec2 p1 = k.p_JF1_E, p2 = k.p_JF1_E + Vec2(a.delta, 0);
+  if (a.delta > 0)
+    x << "        <geom name=\"" << kArmEndEffector << "\" type=\"capsule\" fromto=\"" << Vec3Text(p1.x(), 0, p1.y())
+      << " " << Vec3Text(p2.x(), 0, p2.y()) << "\" size=\"0.002\" contype=\"0\" conaffinity=\"0\"/>\n";
+  FingerGeom(x, "        ", 0, p1 + a.finger_offset_E[0], radius, thickness);
+  FingerGeom(x, "        ", 1, p2 + a.finger_offset_E[1], radius, thickness);
+  x << "      </body>\n";
+  x << "    </body>\n";
+}
+
+// M1 on theta1; M2 on phi = theta1 + psi through a fixed tendon, which is the
+// parallelogram's torque map (virtual work tau1 dtheta1 + tau2 dphi). Both saturate at
+// the torque limit, asked (ctrlrange) and applied (forcerange).
+void ArmDrive(std::ostream& x, const ArmSpec& a) {
+  x << "  <tendon>\n";
+  x << "    <fixed name=\"" << kArmPhi << "\" damping=\"" << Num(a.damping) << "\">\n";
+  x << "      <joint joint=\"" << kArmTheta1 << "\" coef=\"1\"/>\n";
+  x << "      <joint joint=\"" << kArmPsi << "\" coef=\"1\"/>\n";
+  x << "    </fixed>\n";
+  x << "  </tendon>\n";
+  const std::string limit = Num(a.arm.motors.torque_limit);
+  const std::string range = "ctrllimited=\"true\" ctrlrange=\"-" + limit + " " + limit +
+                            "\" forcelimited=\"true\" forcerange=\"-" + limit + " " + limit + "\"";
+  x << "  <actuator>\n";
+  x << "    <motor name=\"" << kArmMotor1 << "\" joint=\"" << kArmTheta1 << "\" gear=\"1\" " << range << "/>\n";
+  x << "    <motor name=\"" << kArmMotor2 << "\" tendon=\"" << kArmPhi << "\" gear=\"1\" " << range << "/>\n";
+  x << "  </actuator>\n";
+}
+
 }  // namespace
 
 std::vector<std::vector<Vec2>> ConvexPieces(const Polygon& polygon) { return ConvexPartition(polygon, 40); }
@@ -65,6 +142,9 @@ std::string BuildMjcf(const SceneSpec& spec, const SimulationSettings& settings,
   if (!(spec.object.mass > 0) || !std::isfinite(spec.object.mass))
     ThrowInvalidData("simulation: object mass must be positive");
   if (spec.fingers.size() > 2) ThrowInvalidData("simulation: at most two fingers");
+  if (spec.arm && !spec.fingers.empty())
+    ThrowInvalidData("simulation: a scene with an arm has its fingers on the arm, none of its own");
+  if (spec.arm) CheckArm(*spec.arm);
   if (!(spec.finger_radius > 0)) ThrowInvalidData("simulation: finger radius must be positive");
   if (!(spec.mu_ground >= 0) || !(spec.mu_finger >= 0))
     ThrowInvalidData("simulation: friction must be non-negative");
@@ -142,12 +222,12 @@ std::string BuildMjcf(const SceneSpec& spec, const SimulationSettings& settings,
         << Num(sim::kFingerTurnArmature) << "\"/>\n";
     x << "      <inertial pos=\"0 0 0\" mass=\"" << Num(mf) << "\" diaginertia=\""
       << Vec3Text(finger_inertia, mf * r * r / 2, finger_inertia) << "\"/>\n";
-    x << "      <geom name=\"finger" << i << "\" type=\"capsule\" fromto=\""
-      << Vec3Text(0, -settings.thickness, 0) << " " << Vec3Text(0, settings.thickness, 0)
-      << "\" size=\"" << Num(r) << "\" contype=\"0\" conaffinity=\"0\"/>\n";
+    FingerGeom(x, "      ", i, Vec2::Zero(), r, settings.thickness);
     x << "    </body>\n";
   }
+  if (spec.arm) ArmBodies(x, *spec.arm, r, settings.thickness);
   x << "  </worldbody>\n";
+  if (spec.arm) ArmDrive(x, *spec.arm);
   if (settings.finger_drive == FingerDrive::kMocapWeld && !spec.fingers.empty()) {
     x << "  <equality>\n";
     for (std::size_t i = 0; i < spec.fingers.size(); ++i)
@@ -165,6 +245,7 @@ std::string BuildMjcf(const SceneSpec& spec, const SimulationSettings& settings,
           << kp << "\" biastype=\"affine\" biasprm=\"0 -" << kp << " 0\"/>\n";
     x << "  </actuator>\n";
   }
+  const std::size_t fingers = spec.arm ? 2 : spec.fingers.size();
   x << "  <contact>\n";
   auto pair = [&](const std::string& a, const std::string& b, double mu) {
     x << "    <pair geom1=\"" << a << "\" geom2=\"" << b << "\" condim=\"3\" friction=\""
@@ -174,8 +255,7 @@ std::string BuildMjcf(const SceneSpec& spec, const SimulationSettings& settings,
   for (std::size_t k = 0; k < parts.size(); ++k) {
     const std::string piece = "piece" + std::to_string(k);
     if (spec.ground) pair(kGroundGeom, piece, spec.mu_ground);
-    for (std::size_t i = 0; i < spec.fingers.size(); ++i)
-      pair("finger" + std::to_string(i), piece, spec.mu_finger);
+    for (std::size_t i = 0; i < fingers; ++i) pair("finger" + std::to_string(i), piece, spec.mu_finger);
   }
   x << "  </contact>\n";
   x << "</mujoco>\n";

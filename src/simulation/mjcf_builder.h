@@ -12,6 +12,14 @@ namespace tippick::sim {
 /// Names the generated model uses, so the scene can look its parts up.
 inline constexpr const char* kObjectBody = "object";
 inline constexpr const char* kGroundGeom = "ground";
+/// The arm's parts (SceneSpec::arm): bodies, joints, the tendon phi = theta1 + psi, motors.
+inline constexpr const char* kArmLink = "link_a";
+inline constexpr const char* kArmEndEffector = "end_effector";
+inline constexpr const char* kArmTheta1 = "theta1";
+inline constexpr const char* kArmPsi = "psi";
+inline constexpr const char* kArmPhi = "phi";
+inline constexpr const char* kArmMotor1 = "M1";
+inline constexpr const char* kArmMotor2 = "M2";
 /// Rotor inertia of the fingers' turn joints (kg m^2), FingerDrive::kCompliant with
 /// SimulationSettings::fingers_turn: a contact torque of 0.1 N m changes their
 /// turn rate by 5e-5 rad/s in a 0.5 ms step, so they follow the gripper as set.
@@ -32,7 +40,8 @@ std::array<double, 6> PrismInertia(const Polygon& polygon, const Vec2& com, doub
 /// The model: object body "object" (slide x, slide z, hinge about -y so that the
 /// hinge angle is the plan's CCW theta), geoms "piece<k>", optional plane "ground",
 /// finger bodies "finger<i>" (geoms of the same name) and, for the mocap drive,
-/// targets "target<i>". `pieces` receives the number of convex pieces.
+/// targets "target<i>"; or, with an arm, its bodies (kArm*) with the finger geoms
+/// "finger<i>" on the end-effector. `pieces` receives the number of convex pieces.
 std::string BuildMjcf(const SceneSpec& spec, const SimulationSettings& settings, int* pieces);
 
 }  // namespace tippick::sim

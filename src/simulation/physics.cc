@@ -182,6 +182,19 @@ SceneSpec SceneWithCentres(const Plan& plan, const PhysicalPerturbation& perturb
 
 }  // namespace
 
+double LowestVertexHeight(const std::vector<Vec2>& vertices, const Vec3& pose) {
+  const Pose2 at = PoseOf(pose);
+  double lowest = 1e300;
+  for (const Vec2& v : vertices) lowest = std::min(lowest, at.Apply(v).y());
+  return lowest;
+}
+
+bool PickLifted(const PhysicsScene& scene, const std::vector<Vec2>& polygon, double min_height) {
+  const ContactReport contacts = scene.Contacts();
+  return contacts.ground_contacts == 0 && contacts.finger_contacts[0] + contacts.finger_contacts[1] > 0 &&
+         LowestVertexHeight(polygon, scene.ObjectPose()) >= min_height;
+}
+
 SceneSpec SceneOfPlan(const Plan& plan, const PhysicalPerturbation& perturbation, double finger_clearance) {
   const std::vector<std::array<Vec2, 2>> centres = ReplayCentres(plan, perturbation, finger_clearance);
   return SceneWithCentres(plan, perturbation, centres.empty() ? std::array<Vec2, 2>{} : centres.front());
@@ -508,8 +521,7 @@ SimulationResult Replay::Finish() {
   result_.sim_steps = n_;
   result_.final_pose = scene_.ObjectPose();
   const Pose2 final_pose = PoseOf(result_.final_pose);
-  double lowest = 1e300;
-  for (const Vec2& v : hull_) lowest = std::min(lowest, final_pose.Apply(v).y());
+  const double lowest = LowestVertexHeight(hull_, result_.final_pose);
   result_.final_height = lowest;
   result_.state_hash = scene_.StateHash();
   if (!failed_) {

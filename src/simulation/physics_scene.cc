@@ -70,7 +70,7 @@ struct PhysicsScene::Impl {
   int ground_geom = -1;
   int first_piece = -1;  // piece geoms are consecutive
   int nfingers = 0;
-  std::array<int, 2> finger_body{-1, -1};
+  std::array<int, 2> finger_body{-1, -1};  // with an arm: the end-effector, for both
   std::array<int, 2> finger_geom{-1, -1};
   std::array<int, 2> finger_dof_x{-1, -1};  // plane x; plane y follows in the servo model
   std::array<int, 2> finger_dof_y{-1, -1};
@@ -81,6 +81,11 @@ struct PhysicsScene::Impl {
   std::array<int, 2> actuator{-1, -1};  // x; y is the next one
   bool kinematic = false;
   bool compliant = false;
+  bool arm = false;
+  int theta1_qpos = -1, psi_qpos = -1, theta1_dof = -1, psi_dof = -1;
+  std::array<int, 2> motor{-1, -1};  // actuators M1, M2
+  double phi_offset = 0;
+  std::array<Vec2, 2> finger_force{Vec2::Zero(), Vec2::Zero()};  // SetFingerForce, world, N
   double mount_k = 0, mount_c = 0;        // per finger, N/m and N s/m
   double coupling_k = 0, coupling_c = 0;  // on the relative displacement along the finger line
   double rotation_k = 0;                  // N m/rad: the mount's stiffness against turning the gripper
@@ -112,6 +117,14 @@ struct PhysicsScene::Impl {
     if (m) mj_deleteModel(m);
   }
 
+  // Centre of finger i in MuJoCo's world coordinates.
+  const mjtNum* FingerCentre(int i) const { return arm ? d->geom_xpos + 3 * finger_geom[i] : d->xpos + 3 * finger_body[i]; }
+  void RequireArm() const {
+    if (!arm) throw std::logic_error("simulation: the scene has no arm");
+  }
+  void ArmSetup(const ArmSpec& spec);
+  void DriveFingers();
+
   // Which of the scene's parts geom g is: 0 ground, 1 + i finger i, -1 object or other.
   int PartOf(int g) const {
     if (g == ground_geom) return 0;
@@ -134,13 +147,14 @@ PhysicsScene::PhysicsScene(const SceneSpec& spec, const SimulationSettings& sett
   s.object_dof = s.m->jnt_dofadr[jx];
   if (spec.ground) s.ground_geom = Id(s.m, mjOBJ_GEOM, sim::kGroundGeom);
   s.first_piece = Id(s.m, mjOBJ_GEOM, "piece0");
-  s.nfingers = static_cast<int>(spec.fingers.size());
+  s.nfingers = spec.arm ? 2 : static_cast<int>(spec.fingers.size());
+  s.arm = spec.arm.has_value();
   s.gravity = spec.gravity;
   s.kinematic = settings.finger_drive == FingerDrive::kKinematic;
   s.compliant = settings.finger_drive == FingerDrive::kCompliant;
   s.finger_mass = s.kinematic ? settings.kinematic_finger_mass
                               : s.compliant ? settings.mount_mass : settings.finger_mass;
-  if (s.compliant) {
+  if (s.compliant && !s.arm) {
     // Each finger on a spring-damper to its target (the arm: translation and rotation of
     // the gripper), plus a spring on the fingers' distance (the gripper's structure):
     // a change s of that distance meets mount_k / 2 + coupling_k = spacing_stiffness.
@@ -170,7 +184,9 @@ PhysicsScene::PhysicsScene(const SceneSpec& spec, const SimulationSettings& sett
       ThrowInvalidData(why.str());
     }
   }
-  for (int i = 0; i < s.nfingers; ++i) {
+  for (int i = 0; i < s.nfingers && s.arm; ++i) s.finger_geom[i] = Id(s.m, mjOBJ_GEOM, "finger" + std::to_string(i));
+  if (s.arm) s.ArmSetup(*spec.arm);
+  for (int i = 0; i < s.nfingers && !s.arm; ++i) {
     const std::string name = "finger" + std::to_string(i);
     s.finger_body[i] = Id(s.m, mjOBJ_BODY, name);
     s.finger_geom[i] = Id(s.m, mjOBJ_GEOM, name);
@@ -192,12 +208,28 @@ PhysicsScene::PhysicsScene(const SceneSpec& spec, const SimulationSettings& sett
   mj_forward(s.m, s.d);
 }
 
+// The arm's joints and motors, and its start at q0: theta1 = q0[0], psi = phi - theta1.
+void PhysicsScene::Impl::ArmSetup(const ArmSpec& spec) {
+  const int body = Id(m, mjOBJ_BODY, sim::kArmEndEffector);
+  finger_body = {body, body};
+  const int j1 = Id(m, mjOBJ_JOINT, sim::kArmTheta1), j2 = Id(m, mjOBJ_JOINT, sim::kArmPsi);
+  theta1_qpos = m->jnt_qposadr[j1];
+  psi_qpos = m->jnt_qposadr[j2];
+  theta1_dof = m->jnt_dofadr[j1];
+  psi_dof = m->jnt_dofadr[j2];
+  motor = {Id(m, mjOBJ_ACTUATOR, sim::kArmMotor1), Id(m, mjOBJ_ACTUATOR, sim::kArmMotor2)};
+  phi_offset = spec.arm.phi_offset;
+  d->qpos[theta1_qpos] = spec.q0[0];
+  d->qpos[psi_qpos] = spec.q0[1] + phi_offset - spec.q0[0];
+}
+
 PhysicsScene::~PhysicsScene() = default;
 PhysicsScene::PhysicsScene(PhysicsScene&&) noexcept = default;
 PhysicsScene& PhysicsScene::operator=(PhysicsScene&&) noexcept = default;
 
 void PhysicsScene::SetFingerTarget(int i, const Vec2& p_W, const Vec2& v_W) {
   Impl& s = *impl_;
+  if (s.arm) throw std::logic_error("simulation: the arm's fingers follow its motors, not targets");
   if (i < 0 || i >= s.nfingers) throw std::out_of_range("simulation: no finger " + std::to_string(i));
   s.target[i] = p_W;
   s.target_velocity[i] = v_W;
@@ -217,6 +249,43 @@ void PhysicsScene::SetObjectForce(const Vec2& p_B, const Vec2& f_W) {
   impl_->force_W = f_W;
 }
 
+void PhysicsScene::SetFingerForce(int i, const Vec2& f_W) {
+  Impl& s = *impl_;
+  if (i < 0 || i >= s.nfingers) throw std::out_of_range("simulation: no finger " + std::to_string(i));
+  s.finger_force[i] = f_W;
+}
+
+bool PhysicsScene::has_arm() const { return impl_->arm; }
+
+void PhysicsScene::SetMotorTorques(const Vec2& tau) {
+  Impl& s = *impl_;
+  s.RequireArm();
+  if (!std::isfinite(tau.x()) || !std::isfinite(tau.y()))
+    throw std::invalid_argument("simulation: motor torques must be finite");
+  s.d->ctrl[s.motor[0]] = tau.x();
+  s.d->ctrl[s.motor[1]] = tau.y();
+}
+
+Vec2 PhysicsScene::MotorAngles() const {
+  const Impl& s = *impl_;
+  s.RequireArm();
+  const double theta1 = s.d->qpos[s.theta1_qpos];
+  return Vec2(theta1, theta1 + s.d->qpos[s.psi_qpos] - s.phi_offset);
+}
+
+Vec2 PhysicsScene::MotorVelocities() const {
+  const Impl& s = *impl_;
+  s.RequireArm();
+  const double rate1 = s.d->qvel[s.theta1_dof];
+  return Vec2(rate1, rate1 + s.d->qvel[s.psi_dof]);
+}
+
+Vec2 PhysicsScene::AppliedMotorTorques() const {
+  const Impl& s = *impl_;
+  s.RequireArm();
+  return Vec2(s.d->actuator_force[s.motor[0]], s.d->actuator_force[s.motor[1]]);
+}
+
 void PhysicsScene::Step() {
   Impl& s = *impl_;
   mju_zero(s.d->qfrc_applied, s.m->nv);
@@ -228,7 +297,33 @@ void PhysicsScene::Step() {
     const mjtNum point[3] = {p_W.x(), 0, p_W.y()};
     mj_applyFT(s.m, s.d, force, torque, point, s.object_body, s.d->qfrc_applied);
   }
-  // Compliant mount: each finger pulled to its target by a spring-damper (the damper
+  for (int i = 0; i < s.nfingers; ++i) {
+    if (s.finger_force[i].isZero()) continue;
+    const mjtNum force[3] = {s.finger_force[i].x(), 0, s.finger_force[i].y()};
+    const mjtNum torque[3] = {0, 0, 0};
+    const mjtNum* centre = s.FingerCentre(i);
+    const mjtNum point[3] = {centre[0], centre[1], centre[2]};
+    mj_applyFT(s.m, s.d, force, torque, point, s.finger_body[i], s.d->qfrc_applied);
+  }
+  if (!s.arm) s.DriveFingers();
+  mj_step(s.m, s.d);
+  if (s.finger_dof_turn[0] >= 0) {
+    s.finger_torque = 0;
+    for (int i = 0; i < s.nfingers; ++i)
+      s.finger_torque += sim::kFingerTurnArmature * (s.d->qvel[s.finger_dof_turn[i]] - s.turn_rate) / s.m->opt.timestep;
+  }
+  // MuJoCo drops what does not fit and only counts a warning: that would be a wrong
+  // answer, not a slow one.
+  if (s.d->warning[mjWARN_CONTACTFULL].number > 0 || s.d->warning[mjWARN_CNSTRFULL].number > 0) {
+    throw std::runtime_error("simulation: more contacts or constraint rows than the model has room for (" +
+                             std::to_string(s.m->nconmax) + " contacts, " + std::to_string(s.m->njmax) + " rows)");
+  }
+}
+
+// The free fingers' drive (no arm): the compliant mount's springs, the kinematic
+// drive's placement, and their weight carried.
+void PhysicsScene::Impl::DriveFingers() {
+  Impl& s = *this;  // Compliant mount: each finger pulled to its target by a spring-damper (the damper
   // acts on the velocity error, so a finger moving with its path has no lag), plus an
   // optional spring on the two fingers' relative displacement.
   std::array<Vec2, 2> error{Vec2::Zero(), Vec2::Zero()}, rate{Vec2::Zero(), Vec2::Zero()};
@@ -245,16 +340,16 @@ void PhysicsScene::Step() {
     // The spacing spring measures the change of distance along the line between the two
     // targets and pushes along the line between the fingers as they are: the gripper's
     // structure, whose squeeze puts no moment on the arm. Across the targets' line,
-    // a relative displacement r of the fingers turns the gripper by r / d: the two mount
-    // springs alone resist that with mount_k d^2 / 2 N m/rad, and TurnSpring on r makes
+    // a relative displacement r of the fingers turns the gripper by r / d (d the spacing): the two
+    // mount springs alone resist that with mount_k d^2 / 2 N m/rad, and TurnSpring on r makes
     // it rotation_k.
     Vec2 u = s.nfingers == 2 ? Vec2(s.target[1] - s.target[0]) : Vec2::Zero();
-    const double d = u.norm();
-    if (d > 1e-9) u /= d; else u.setZero();
+    const double spacing = u.norm();
+    if (spacing > 1e-9) u /= spacing; else u.setZero();
     const Vec2 n(-u.y(), u.x());
     Vec2 along = s.nfingers == 2 ? Vec2(position[1] - position[0]) : Vec2::Zero();
     if (along.norm() > 1e-9) along.normalize(); else along = u;
-    const Impl::Spring turn = s.TurnSpring(d);
+    const Impl::Spring turn = s.TurnSpring(spacing);
     const double turn_k = turn.k, turn_c = turn.c;
     for (int i = 0; i < s.nfingers; ++i) {
       Vec2 f = s.mount_k * error[i] + s.mount_c * rate[i];
@@ -300,18 +395,6 @@ void PhysicsScene::Step() {
     s.d->qfrc_applied[s.finger_dof_x[i]] -= s.finger_mass * s.gravity.x();
     s.d->qfrc_applied[s.finger_dof_y[i]] -= s.finger_mass * s.gravity.y();
   }
-  mj_step(s.m, s.d);
-  if (s.finger_dof_turn[0] >= 0) {
-    s.finger_torque = 0;
-    for (int i = 0; i < s.nfingers; ++i)
-      s.finger_torque += sim::kFingerTurnArmature * (s.d->qvel[s.finger_dof_turn[i]] - s.turn_rate) / s.m->opt.timestep;
-  }
-  // MuJoCo drops what does not fit and only counts a warning: that would be a wrong
-  // answer, not a slow one.
-  if (s.d->warning[mjWARN_CONTACTFULL].number > 0 || s.d->warning[mjWARN_CNSTRFULL].number > 0) {
-    throw std::runtime_error("simulation: more contacts or constraint rows than the model has room for (" +
-                             std::to_string(s.m->nconmax) + " contacts, " + std::to_string(s.m->njmax) + " rows)");
-  }
 }
 
 void PhysicsScene::Advance(double seconds) {
@@ -334,7 +417,7 @@ Vec3 PhysicsScene::ObjectVelocity() const {
 Vec2 PhysicsScene::FingerPosition(int i) const {
   const Impl& s = *impl_;
   if (i < 0 || i >= s.nfingers) throw std::out_of_range("simulation: no finger " + std::to_string(i));
-  const mjtNum* p = s.d->xpos + 3 * s.finger_body[i];
+  const mjtNum* p = s.FingerCentre(i);
   return Vec2(p[0], p[2]);
 }
 
@@ -364,7 +447,7 @@ ContactReport PhysicsScene::Contacts() const {
       ++report.ground_contacts;
     } else if (part > 0) {
       report.finger_force[part - 1] += w;
-      const mjtNum* centre = s.d->xpos + 3 * s.finger_body[part - 1];
+      const mjtNum* centre = s.FingerCentre(part - 1);
       report.finger_torque[part - 1] += Cross(Vec2(con.pos[0] - centre[0], con.pos[2] - centre[2]), w);
       report.finger_depth[part - 1] = std::max(report.finger_depth[part - 1], depth);
       ++report.finger_contacts[part - 1];

@@ -109,6 +109,16 @@ struct GuardedPlacement {
 /// approach), or when the first waypoint does not touch with both fingers.
 GuardedPlacement GuardedApproach(const Plan& plan, const Vec2& offset);
 
+/// Height above the ground (y = 0) of the lowest of `vertices` (body frame) with the
+/// object at `pose` (x, y, theta), m.
+double LowestVertexHeight(const std::vector<Vec2>& vertices, const Vec3& pose);
+
+/// Whether the scene's object has been picked as a solved pick ends
+/// (docs/spec/plan-format.md): no ground contact, its lowest vertex (of `polygon`, body
+/// frame) at least `min_height` above the ground (the replay's
+/// SimulationSettings::min_final_height, 5 mm), and a finger touching it.
+bool PickLifted(const PhysicsScene& scene, const std::vector<Vec2>& polygon, double min_height);
+
 /// The scene SimulatePlan builds for a plan at waypoint 0 (for inspection and tests).
 SceneSpec SceneOfPlan(const Plan& plan, const PhysicalPerturbation& perturbation = {},
                       double finger_clearance = 0.0);

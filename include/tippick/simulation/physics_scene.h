@@ -1,6 +1,7 @@
 #pragma once
 /// A MuJoCo world built at run time: one extruded planar object, the ground and up to
-/// two driven fingers. The physics replay runs on it; tests calibrate it directly.
+/// two driven fingers, or the paper's direct-drive arm carrying two fingers and driven
+/// by its motors' torques. The physics replay runs on it; tests calibrate it directly.
 ///
 /// Frames: the plan's plane (x right, y up) is MuJoCo's x-z plane; the object's
 /// out-of-plane axis is MuJoCo's y. A pose (x, y, theta) means the same as in a plan.
@@ -8,9 +9,11 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "tippick/kinematics/dd_arm.h"
 #include "tippick/planning/defaults.h"
 #include "tippick/types.h"
 
@@ -87,6 +90,27 @@ struct SceneObject {
   Vec3 pose = Vec3::Zero();
 };
 
+/// The paper's 2-DOF direct-drive arm in a scene (docs/simulation.md, "The arm"): body
+/// link_a turns about the motor axis B at theta1 (motor M1), the end-effector is pinned
+/// at J and turns at phi = theta2 + phi_offset (motor M2, through the parallelogram).
+/// Both fingers are fixed to the end-effector; only they touch anything. The paper
+/// gives no masses or inertias: the defaults are ESTIMATES for light aluminium links.
+struct ArmSpec {
+  DdArm arm;                      ///< kinematics, base p_WB placed in the world frame; motors.torque_limit saturates both motors
+  double delta = 0.0;             ///< m: finger 2's point from finger 1's along the end-effector's x axis
+  /// Each finger's centre from its point (DdArmForward's finger 1; finger 2 delta along
+  /// E's x axis), frame E, m. Zero: the centres are the points (a plan's point fingers
+  /// then need the radius along their contacts' outward normals, as the replay does).
+  std::array<Vec2, 2> finger_offset_E{Vec2::Zero(), Vec2::Zero()};
+  Vec2 q0 = Vec2::Zero();         ///< (theta1, theta2) at the start, rad
+  double link_mass = 0.03;        ///< kg, link a with its bearings, a uniform rod B to J (ESTIMATE)
+  double end_effector_mass = 0.05;  ///< kg, end-effector with its fingers and the parallelogram's coupler (ESTIMATE)
+  Vec2 end_effector_com_E = Vec2(0.025, 0.0);  ///< its CoM from J, frame E, m (ESTIMATE: midway along 50 mm fingers)
+  double end_effector_inertia = 1.5e-5;  ///< kg m^2, about its CoM in the plane (ESTIMATE: 50 g over 60 mm)
+  double rotor_inertia = 5.0e-5;  ///< kg m^2, each motor's rotor, on theta1 and on phi (ESTIMATE: ~0.1 kg rotor at 28 mm)
+  double damping = 1.0e-3;        ///< N m s/rad, each motor's viscous friction, on theta1 and on phi (ESTIMATE)
+};
+
 /// What a PhysicsScene holds.
 struct SceneSpec {
   SceneObject object;
@@ -94,7 +118,8 @@ struct SceneSpec {
   double mu_ground = defaults::kGroundFriction;  ///< object-ground friction
   double mu_finger = defaults::kFingerFriction;  ///< object-finger friction
   double finger_radius = defaults::kFingerRadius;  ///< m
-  std::vector<Vec2> fingers;     ///< 0 to 2 finger centres at the start, world frame
+  std::vector<Vec2> fingers;     ///< 0 to 2 finger centres at the start, world frame (none with an arm)
+  std::optional<ArmSpec> arm;    ///< the arm whose end-effector carries the two fingers, driven by motor torques
   Vec2 gravity = Vec2(0, -kStandardGravity);  ///< world frame; tilt it to model a slope
 };
 
@@ -123,10 +148,25 @@ class PhysicsScene {
   PhysicsScene& operator=(PhysicsScene&&) noexcept;
 
   /// Where finger i (0 or 1) is driven to from now on, world frame, and its velocity
-  /// there (used by the kinematic drive).
+  /// there (used by the kinematic drive). Throws std::logic_error in a scene with an arm.
   void SetFingerTarget(int i, const Vec2& p_W, const Vec2& v_W = Vec2::Zero());
   /// A constant world force applied at body point p_B of the object from now on.
   void SetObjectForce(const Vec2& p_B, const Vec2& f_W);
+  /// A constant world force f_W (N) applied at finger i's centre from now on (on the
+  /// end-effector in a scene with an arm).
+  void SetFingerForce(int i, const Vec2& f_W);
+
+  /// The arm (SceneSpec::arm). The calls below throw std::logic_error without one.
+  bool has_arm() const;
+  /// Torques the motors M1, M2 are asked for from now on, N m (each saturates at the
+  /// torque limit); M2's acts on phi, so the joints get (tau1 + tau2, tau2) on (theta1, psi).
+  void SetMotorTorques(const Vec2& tau);
+  /// (theta1, theta2 = phi - phi_offset), rad, continuous (no wrap) from q0.
+  Vec2 MotorAngles() const;
+  /// Their rates, rad/s.
+  Vec2 MotorVelocities() const;
+  /// What the motors applied in the last step, after saturation, N m.
+  Vec2 AppliedMotorTorques() const;
   /// One timestep.
   void Step();
   /// Steps until time() has advanced by at least `seconds`.
@@ -137,7 +177,7 @@ class PhysicsScene {
   Vec3 ObjectPose() const;
   /// Object velocity (vx, vy, omega).
   Vec3 ObjectVelocity() const;
-  /// Centre of finger i, world frame.
+  /// Centre of finger i, world frame (with an arm: its point plus finger_offset_E).
   Vec2 FingerPosition(int i) const;
   int finger_count() const;
   ContactReport Contacts() const;
