@@ -154,75 +154,108 @@ TEST_CASE("The motors saturate at the torque limit", "[arm-physics]") {
   CHECK(scene.AppliedMotorTorques().y() == -a.arm.motors.torque_limit);
 }
 
-// The cylinder's pick planned for the arm (tests/data/plans/README.md), with the arm's
-// fingers r out along their first contacts' outward normals (fixed in E: the plan has no
-// regrasp), tracked by a PD law on the trajectory's joint angles.
-TEST_CASE("A PD law on the arm's joint trajectory picks the cylinder, within the torque limit", "[arm-physics]") {
-  const Plan plan = ReadPlanFile(std::string(TIPPICK_TEST_DATA_DIR) + "/plans/cylinder_rubber_arm_pick.json");
-  const DdArm dd = ReadArmFile(std::string(TIPPICK_SOURCE_DATA_DIR) + "/arms/dd_arm.yaml");
-  const PlanTrajectory timed = TimePlan(plan, EndEffectorLimits{}, dd);
-  REQUIRE(timed.ok);
-  REQUIRE(timed.joint_space);
-  const Trajectory& joints = timed.trajectory;
-  const Vec2 q0 = joints.Position(0);
+// The cylinder's pick planned for the arm (tests/data/plans/README.md), timed in joint
+// space by `tippick trajectory --arm data/arms/dd_arm.yaml`.
+struct ArmPick {
+  Plan plan = ReadPlanFile(std::string(TIPPICK_TEST_DATA_DIR) + "/plans/cylinder_rubber_arm_pick.json");
+  DdArm dd = ReadArmFile(std::string(TIPPICK_SOURCE_DATA_DIR) + "/arms/dd_arm.yaml");
+  PlanTrajectory timed = TimePlan(plan, EndEffectorLimits{}, dd);
+};
 
+// The pick's scene with the arm at the trajectory's start, its fingers r out along
+// their first contacts' outward normals (fixed in E: the plan has no regrasp).
+SceneSpec ArmPickScene(const ArmPick& pick, double torque_limit) {
   ArmSpec arm;
-  arm.arm = timed.arm;
-  arm.delta = plan.delta;
-  arm.q0 = q0;
-  const double phi0 = q0[1] + arm.arm.phi_offset;
-  const Waypoint& first = plan.waypoints.front();
+  arm.arm = pick.timed.arm;
+  arm.arm.motors.torque_limit = torque_limit;
+  arm.delta = pick.plan.delta;
+  arm.q0 = pick.timed.trajectory.Position(0);
+  const double phi0 = arm.q0[1] + arm.arm.phi_offset;
   for (int i = 0; i < 2; ++i) {
-    const PlanContact* c = FindContact(first, FingerBody(i));
+    const PlanContact* c = FindContact(pick.plan.waypoints.front(), FingerBody(i));
     REQUIRE(c);
-    arm.finger_offset_E[static_cast<std::size_t>(i)] = Rotate(-phi0, Vec2(-plan.finger_radius * c->normal));
+    arm.finger_offset_E[static_cast<std::size_t>(i)] = Rotate(-phi0, Vec2(-pick.plan.finger_radius * c->normal));
   }
-  SceneSpec spec = SceneOfPlan(plan);
+  SceneSpec spec = SceneOfPlan(pick.plan);
   spec.fingers.clear();
   spec.arm = arm;
-  const SimulationSettings settings;
-  PhysicsScene scene(spec, settings);
-  for (int i = 0; i < 2; ++i) {  // the geoms start on the contacts, as the replay's fingers do
-    const PlanContact* c = FindContact(first, FingerBody(i));
-    CHECK((scene.FingerPosition(i) - (c->point - plan.finger_radius * c->normal)).norm() < 1e-9);
-  }
+  return spec;
+}
 
-  const double kp = 20.0, kd = 0.1;  // N m/rad, N m s/rad: ~4 mm/N at finger 1 (50 mm link)
+struct PdRun {
+  Vec2 peak = Vec2::Zero();  // largest |applied torque| per motor, N m
+  double worst_error = 0;    // rad, largest joint tracking error
+  double wall_per_second = 0;  // s of wall time per simulated s (for the notes)
+};
+
+// A PD law on the joint trajectory, 0.3 s still at its start, 1 s at its end.
+PdRun TrackJoints(PhysicsScene& scene, const Trajectory& joints) {
+  const double kp = 20.0, kd = 0.1;  // N m/rad, N m s/rad: 8 kN/m at finger 1 on the 50 mm link
   const double settle = 0.3, hold = 1.0;
   const double end = settle + joints.duration() + hold;
-  Vec2 peak = Vec2::Zero();
-  double worst_error = 0;
+  PdRun run;
   const auto wall = std::chrono::steady_clock::now();
   while (scene.time() < end) {
     const double t = std::clamp(scene.time() - settle, 0.0, joints.duration());
-    const Vec2 q_d = joints.Position(t), v_d = joints.Velocity(t);
-    const Vec2 error = q_d - scene.MotorAngles();
-    worst_error = std::max(worst_error, error.cwiseAbs().maxCoeff());
-    scene.SetMotorTorques(kp * error + kd * (v_d - scene.MotorVelocities()));
+    const Vec2 error = Vec2(joints.Position(t)) - scene.MotorAngles();
+    run.worst_error = std::max(run.worst_error, error.cwiseAbs().maxCoeff());
+    scene.SetMotorTorques(kp * error + kd * (Vec2(joints.Velocity(t)) - scene.MotorVelocities()));
     scene.Step();
-    peak = peak.cwiseMax(scene.AppliedMotorTorques().cwiseAbs());
+    run.peak = run.peak.cwiseMax(scene.AppliedMotorTorques().cwiseAbs());
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
+  run.wall_per_second = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count() / scene.time();
+  return run;
+}
 
+TEST_CASE("A PD law on the arm's joint trajectory picks the cylinder, within the torque limit", "[arm-physics]") {
+  const ArmPick pick;
+  REQUIRE(pick.timed.ok);
+  REQUIRE(pick.timed.joint_space);
+  const Plan& plan = pick.plan;
+  const SimulationSettings settings;
+  PhysicsScene scene(ArmPickScene(pick, pick.dd.motors.torque_limit), settings);
+  for (int i = 0; i < 2; ++i) {  // the geoms start on the contacts, as the replay's fingers do
+    const PlanContact* c = FindContact(plan.waypoints.front(), FingerBody(i));
+    CHECK((scene.FingerPosition(i) - (c->point - plan.finger_radius * c->normal)).norm() < 1e-9);
+  }
+  const PdRun run = TrackJoints(scene, pick.timed.trajectory);
   const Vec3 pose = scene.ObjectPose();
+
+  const auto wall = std::chrono::steady_clock::now();
   const SimulationResult open_loop =
-      SimulateTrajectory(plan, ParseTrajectoryCsv(TrajectoryCsv(timed, 100.0), "arm.csv"), settings);
+      SimulateTrajectory(plan, ParseTrajectoryCsv(TrajectoryCsv(pick.timed, 100.0), "arm.csv"), settings);
+  const double wall_open = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
   const Vec3 planned = plan.waypoints.back().object_pose;
   std::printf("arm PD pick of the cylinder: final pose (%.4f, %.4f, %.4f), planned (%.4f, %.4f, %.4f); lowest vertex "
               "%.2f mm; peak |tau| (%.3f, %.3f) N m; worst joint error %.4f rad; open-loop finger replay %s, final "
-              "pose (%.4f, %.4f, %.4f), %.2f mm and %.2f mrad from the arm's; %.2f s wall per simulated s\n",
+              "pose (%.4f, %.4f, %.4f), %.2f mm and %.2f mrad from the arm's; wall time per simulated s: arm %.3f s, "
+              "finger replay %.3f s\n",
               pose.x(), pose.y(), pose.z(), planned.x(), planned.y(), planned.z(),
-              1e3 * LowestVertexHeight(plan.polygon, pose), peak.x(), peak.y(), worst_error,
+              1e3 * LowestVertexHeight(plan.polygon, pose), run.peak.x(), run.peak.y(), run.worst_error,
               open_loop.success ? "succeeded" : open_loop.message.c_str(), open_loop.final_pose.x(),
               open_loop.final_pose.y(), open_loop.final_pose.z(),
               1e3 * (pose.head<2>() - open_loop.final_pose.head<2>()).norm(),
-              1e3 * std::abs(pose.z() - open_loop.final_pose.z()), seconds / scene.time());
+              1e3 * std::abs(pose.z() - open_loop.final_pose.z()), run.wall_per_second, wall_open / open_loop.sim_time);
   CHECK(PickLifted(scene, plan.polygon, settings.min_final_height));
-  CHECK(peak.maxCoeff() <= dd.motors.torque_limit);
+  CHECK(run.peak.maxCoeff() <= pick.dd.motors.torque_limit);
   CHECK(open_loop.success);
   // The arm lifts the object where the plan and the compliant fingers' replay put it.
-  CHECK((pose.head<2>() - planned.head<2>()).norm() < 0.01);
-  CHECK((pose.head<2>() - open_loop.final_pose.head<2>()).norm() < 0.01);
+  CHECK((pose.head<2>() - planned.head<2>()).norm() < 0.005);
+  CHECK(std::abs(pose.z() - planned.z()) < 0.02);
+  CHECK((pose.head<2>() - open_loop.final_pose.head<2>()).norm() < 0.005);
+}
+
+TEST_CASE("Motors limited below the lift's torque do not pick the cylinder", "[arm-physics]") {
+  const ArmPick pick;
+  REQUIRE(pick.timed.ok);
+  const double limit = 0.05;  // N m: half of what M1 peaks at in the pick
+  PhysicsScene scene(ArmPickScene(pick, limit), SimulationSettings{});
+  const PdRun run = TrackJoints(scene, pick.timed.trajectory);
+  std::printf("arm PD pick at a %.2f N m limit: final pose (%.4f, %.4f, %.4f), lowest vertex %.2f mm, worst joint "
+              "error %.3f rad\n", limit, scene.ObjectPose().x(), scene.ObjectPose().y(), scene.ObjectPose().z(),
+              1e3 * LowestVertexHeight(pick.plan.polygon, scene.ObjectPose()), run.worst_error);
+  CHECK(run.peak.maxCoeff() == Approx(limit));
+  CHECK_FALSE(PickLifted(scene, pick.plan.polygon, SimulationSettings{}.min_final_height));
 }
 
 }  // namespace
