@@ -11,8 +11,6 @@
 namespace tippick {
 namespace {
 
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
-
 void CheckInputs(const std::vector<Contact>& contacts, const std::vector<bool>& counted, double mass,
                  const Vec2& com_W, double g) {
   auto demand = [](double v, const char* what) {
@@ -41,14 +39,22 @@ void CheckInputs(const std::vector<Contact>& contacts, const std::vector<bool>& 
 // sum_k cost_k lambda_k with cost 1 on counted contacts' edges. The feasible set is a
 // polyhedron in lambda >= 0 and the objective is bounded below (by 0), so when it is
 // feasible its minimum is attained at a vertex: a solution whose non-zero weights sit
-// on linearly independent columns, at most three of them.
-double MinimumNormalForce(const std::vector<Contact>& contacts, const std::vector<bool>& counted,
-                          double mass, const Vec2& com_W, double g) {
+// on linearly independent columns, at most three of them. A contact's force is the
+// force part of its edges' weighted sum.
+GripForces MinimumNormalForces(const std::vector<Contact>& contacts, const std::vector<bool>& counted,
+                               double mass, const Vec2& com_W, double g) {
   CheckInputs(contacts, counted, mass, com_W, g);
+  GripForces out;
+  out.f_W.assign(contacts.size(), Vec2::Zero());
   const Wrench target = -GravityWrench(mass, com_W, g);
-  if (target.isZero(0.0)) return 0.0;
+  if (target.isZero(0.0)) {
+    out.balanced = true;
+    out.normal_total = 0.0;
+    return out;
+  }
   std::vector<Wrench> edges;
   std::vector<double> cost;
+  std::vector<std::size_t> owner;  // the contact of each edge
   for (std::size_t c = 0; c < contacts.size(); ++c) {
     Contact unit = contacts[c];
     const double len = unit.n_W.norm();
@@ -56,26 +62,32 @@ double MinimumNormalForce(const std::vector<Contact>& contacts, const std::vecto
     for (const Wrench& e : FrictionConeEdges(unit)) {
       edges.push_back(e);
       cost.push_back(counted[c] ? 1.0 : 0.0);
+      owner.push_back(c);
     }
   }
   const int n = static_cast<int>(edges.size());
   const double scale = target.norm();
-  double best = kInfinity;
+  std::vector<int> best_support;
+  Eigen::VectorXd best_weights;
   // Weights on the edges `support` that reproduce the target, if independent, exact
-  // (to rounding) and non-negative; their cost.
+  // (to rounding) and non-negative; kept when their cost is the least so far.
   auto try_support = [&](const int* support, int k) {
     Eigen::Matrix<double, 3, Eigen::Dynamic> a(3, k);
     for (int j = 0; j < k; ++j) a.col(j) = edges[static_cast<std::size_t>(support[j])];
     const Eigen::ColPivHouseholderQR<Eigen::Matrix<double, 3, Eigen::Dynamic>> qr(a);
     if (qr.rank() < k) return;
-    const Eigen::VectorXd x = qr.solve(target);
+    Eigen::VectorXd x = qr.solve(target);
     if (!((a * x - target).norm() <= 1e-9 * scale)) return;
     double total = 0;
     for (int j = 0; j < k; ++j) {
       if (x[j] < -1e-12 * scale) return;
-      total += cost[static_cast<std::size_t>(support[j])] * std::max(0.0, x[j]);
+      x[j] = std::max(0.0, x[j]);
+      total += cost[static_cast<std::size_t>(support[j])] * x[j];
     }
-    best = std::min(best, total);
+    if (!(total < out.normal_total)) return;
+    out.normal_total = total;
+    best_support.assign(support, support + k);
+    best_weights = x;
   };
   for (int i = 0; i < n; ++i) {
     const int one[1] = {i};
@@ -89,7 +101,17 @@ double MinimumNormalForce(const std::vector<Contact>& contacts, const std::vecto
       }
     }
   }
-  return best;
+  out.balanced = !best_support.empty();
+  for (std::size_t j = 0; j < best_support.size(); ++j) {
+    const std::size_t e = static_cast<std::size_t>(best_support[j]);
+    out.f_W[owner[e]] += best_weights[static_cast<Eigen::Index>(j)] * edges[e].head<2>();
+  }
+  return out;
+}
+
+double MinimumNormalForce(const std::vector<Contact>& contacts, const std::vector<bool>& counted,
+                          double mass, const Vec2& com_W, double g) {
+  return MinimumNormalForces(contacts, counted, mass, com_W, g).normal_total;
 }
 
 }  // namespace tippick
