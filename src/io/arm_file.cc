@@ -50,6 +50,17 @@ Vec2 ArmPoint(const ArmField& field) {
               InRange(field.Item(1), -lim::kMaxArmLength, lim::kMaxArmLength, "m"));
 }
 
+// A whole number in [least, most].
+int WholeNumber(const ArmField& field, double least, double most, const char* what) {
+  const double value = field.Number();
+  if (!(value >= least && value <= most && std::floor(value) == value)) {
+    std::ostringstream msg;
+    msg << "must be a whole " << what << " from " << least << " to " << most << ", got " << field.node().Scalar();
+    field.Fail(msg.str());
+  }
+  return static_cast<int>(value);
+}
+
 JointLimits ReadJoint(const ArmField& joint) {
   joint.OnlyKeys({"min", "max", "max_speed", "max_acceleration"});
   JointLimits limits;
@@ -71,12 +82,7 @@ DdArmMotors ReadMotors(const ArmField& motors) {
   if (motors.Has("link")) out.link = motors.Child("link").Text();
   if (motors.Has("torque_limit")) out.torque_limit = motors.Child("torque_limit").Positive("N m");
   if (motors.Has("counts_per_revolution")) {
-    const ArmField counts = motors.Child("counts_per_revolution");
-    const double value = counts.Number();
-    if (!(value >= 1.0 && value <= 1e9 && std::floor(value) == value)) {
-      counts.Fail("must be a whole number of counts >= 1, got " + counts.node().Scalar());
-    }
-    out.counts_per_revolution = static_cast<int>(value);
+    out.counts_per_revolution = WholeNumber(motors.Child("counts_per_revolution"), 1, 1e9, "number of counts");
   }
   if (motors.Has("torque_error")) {
     const ArmField error = motors.Child("torque_error");
@@ -88,12 +94,32 @@ DdArmMotors ReadMotors(const ArmField& motors) {
   return out;
 }
 
+// A moving part's mass and centre of mass in its own frame.
+PartMass ReadPartMass(const ArmField& part) {
+  part.OnlyKeys({"mass", "com"});
+  PartMass out;
+  out.mass = InRange(part.Required("mass"), 0.0, lim::kMaxArmPartMass, "kg");
+  if (part.Has("com")) out.com = ArmPoint(part.Child("com"));
+  return out;
+}
+
+// The IQUART module ids of the two motor controllers, distinct.
+void ReadModules(const ArmField& modules, DdArmMotors& motors) {
+  modules.OnlyKeys({"m1", "m2"});
+  if (modules.Has("m1")) motors.m1_module = WholeNumber(modules.Child("m1"), 0, lim::kMaxModuleId, "module id");
+  if (modules.Has("m2")) motors.m2_module = WholeNumber(modules.Child("m2"), 0, lim::kMaxModuleId, "module id");
+  if (motors.m1_module == motors.m2_module) {
+    (modules.Has("m2") ? modules.Child("m2") : modules.Child("m1"))
+        .Fail("M1 and M2 must have distinct module ids, both are " + std::to_string(motors.m1_module));
+  }
+}
+
 DdArm ParseArm(const std::string& text, const std::string& name) {
   const YAML::Node root = io::ParseYamlText(text, name);
   const ArmField top(name, root, "");
   if (!root.IsMap()) top.Fail("an arm file must be a mapping (link_a, base, joints, ...)");
   top.OnlyKeys({"name", "link_a", "finger1_offset", "phi_offset", "base", "reach_tolerance",
-                "joints", "motors"});
+                "joints", "motors", "end_effector", "link_a_mass", "modules", "serial"});
 
   DdArm arm;
   arm.name = top.Has("name") ? top.Child("name").Text() : fs::path(name).stem().string();
@@ -119,6 +145,14 @@ DdArm ParseArm(const std::string& text, const std::string& name) {
   arm.theta1 = ReadJoint(joints.Required("theta1"));
   arm.theta2 = ReadJoint(joints.Required("theta2"));
   if (top.Has("motors")) arm.motors = ReadMotors(top.Child("motors"));
+  if (top.Has("modules")) ReadModules(top.Child("modules"), arm.motors);
+  if (top.Has("serial")) {
+    const ArmField serial = top.Child("serial");
+    serial.OnlyKeys({"baud"});
+    arm.motors.baud = WholeNumber(serial.Required("baud"), lim::kMinBaud, lim::kMaxBaud, "baud rate");
+  }
+  if (top.Has("end_effector")) arm.end_effector = ReadPartMass(top.Child("end_effector"));
+  if (top.Has("link_a_mass")) arm.link_a_mass = ReadPartMass(top.Child("link_a_mass"));
   return arm;
 }
 

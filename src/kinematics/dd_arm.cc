@@ -35,6 +35,20 @@ Eigen::Matrix<double, 3, 2> DdArmJacobian(const DdArm& arm, const Vec2& q) {
   return jacobian;
 }
 
+Vec2 DdArmHoldingTorque(const DdArm& arm, const Vec2& q, const Wrench& F_F1_W) {
+  return -(DdArmJacobian(arm, q).transpose() * F_F1_W);
+}
+
+Vec2 DdArmGravityTorque(const DdArm& arm, const Vec2& q, double g) {
+  const EndEffectorPose pose = DdArmForward(arm, q);
+  const Vec2 weight(0.0, -arm.end_effector.mass * g);
+  const Vec2 p_F1C_W = Rotate(pose.phi, arm.end_effector.com);
+  Vec2 tau = DdArmHoldingTorque(arm, q, Wrench(weight.x(), weight.y(), Cross(p_F1C_W, weight)));
+  // Link a's potential m g y_C rises by m g (R(theta1) com).x per radian of theta1.
+  tau[0] += arm.link_a_mass.mass * g * Rotate(q[0], arm.link_a_mass.com).x();
+  return tau;
+}
+
 DdArmIkResult DdArmInverse(const DdArm& arm, const EndEffectorPose& pose, const Vec2& q_near) {
   DdArmIkResult result;
   result.q[1] = NearestBranch(pose.phi - arm.phi_offset, q_near[1]);

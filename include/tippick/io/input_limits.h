@@ -39,6 +39,18 @@ inline constexpr std::size_t kMaxSceneVertices = 20'000;
 /// the scene's coordinates.
 inline constexpr double kMaxArmLength = kMaxSceneCoordinate;
 
+/// kg: the mass of one moving part of the arm (end-effector, link a), at least 0: a
+/// tabletop direct-drive arm's parts weigh grams, and 10 kg is far beyond its motors.
+inline constexpr double kMaxArmPartMass = 10.0;
+
+/// The IQUART bus addresses a module id from 0 to 63.
+inline constexpr int kMaxModuleId = 63;
+
+/// bit/s: the serial link's baud rate; the FTDI USB-UART bridges run from 300 bit/s to
+/// 3 Mbit/s (the IQ controllers default to 115200).
+inline constexpr double kMinBaud = 300.0;
+inline constexpr double kMaxBaud = 3'000'000.0;
+
 /// rad: |min| and |max| of a joint: two turns either way. A joint beyond that winds
 /// its cables; and the planners sample the whole range, so a range of 1e300 rad
 /// leaves no sample near the useful angles.

@@ -34,6 +34,15 @@ struct DdArmMotors {
   double torque_limit = 0.5;         ///< N m, per motor
   int counts_per_revolution = 4096;  ///< position sensing resolution
   double torque_error = 0.2;         ///< relative error of the current-based torque estimate
+  int m1_module = 0;                 ///< IQUART module id of M1's controller, 0..63
+  int m2_module = 1;                 ///< IQUART module id of M2's controller, 0..63, not M1's
+  int baud = 115200;                 ///< serial link's baud rate, bit/s
+};
+
+/// Mass of one moving part of the arm; zero (the default) leaves the part out of the torques.
+struct PartMass {
+  double mass = 0.0;        ///< kg
+  Vec2 com = Vec2::Zero();  ///< m, the centre of mass in the part's own frame
 };
 
 /// Where the motor axis B sits in W.
@@ -54,6 +63,8 @@ struct DdArm {
   JointLimits theta1;             ///< M1
   JointLimits theta2;             ///< M2
   DdArmMotors motors;
+  PartMass end_effector;  ///< frame E: origin at finger 1, x axis towards finger 2
+  PartMass link_a_mass;   ///< frame A: origin at B, x axis along B -> J (turns with theta1)
 };
 
 /// End-effector pose: finger 1's position in W and phi, the angle of finger1 -> finger2.
@@ -71,6 +82,16 @@ EndEffectorPose DdArmForward(const DdArm& arm, const Vec2& q);
 /// d(finger1_x, finger1_y, phi) / d(theta1, theta2) at q; equals d(J, phi)/dq when
 /// finger 1 sits at J.
 Eigen::Matrix<double, 3, 2> DdArmJacobian(const DdArm& arm, const Vec2& q);
+
+/// Joint torques (M1, M2) that hold the end-effector still at q against an external
+/// wrench on it, F = (Fx, Fy, M) in W with M about finger 1 (N, N m): tau = -J^T F, from
+/// virtual work (tau . dq + F . d(finger1_x, finger1_y, phi) = 0). N m.
+Vec2 DdArmHoldingTorque(const DdArm& arm, const Vec2& q, const Wrench& F_F1_W);
+
+/// Joint torques (M1, M2) that hold the arm's own parts at q against gravity g (m/s^2,
+/// along -y of W): the end-effector's weight through DdArmHoldingTorque, link a's on M1
+/// alone. Zero for massless parts. N m.
+Vec2 DdArmGravityTorque(const DdArm& arm, const Vec2& q, double g = kStandardGravity);
 
 /// What inverse kinematics found for one pose.
 struct DdArmIkResult {
