@@ -112,6 +112,7 @@ target_link_libraries(tippick_planning PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL f
 tippick_module(trajectory
   src/trajectory/trajectory.cc
   src/trajectory/trajectory_file.cc
+  src/trajectory/joint_torque.cc
 )
 target_link_libraries(tippick_trajectory PUBLIC Eigen3::Eigen)
 tippick_module(simulation

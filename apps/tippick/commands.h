@@ -3,6 +3,7 @@
 // stores its exit code; errors in input are thrown as tippick::InputError.
 
 #include <cstdint>
+#include <cstdio>
 #include <ostream>
 #include <optional>
 #include <string>
@@ -89,6 +90,13 @@ CLI::Validator SeedValidator();
 /// A file-name option given as '' is a usage error (it would otherwise be ignored).
 inline void RequireFileName(const std::optional<std::string>& value, const char* flag) {
   if (value && value->empty()) throw CLI::ValidationError(flag, "needs a file name, got ''");
+}
+
+/// `value` with `digits` decimals (printf %.Nf), as the summaries print figures.
+inline std::string Fixed(double value, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
+  return buffer;
 }
 
 /// Creates a folder (one level) unless it exists; throws InputError(kUnreadable).

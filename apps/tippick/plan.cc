@@ -21,6 +21,7 @@
 #include "tippick/planning/analytic_planner.h"
 #include "tippick/planning/limits.h"
 #include "tippick/planning/ompl_planner.h"
+#include "tippick/trajectory/joint_torque.h"
 #include "tippick/trajectory/trajectory.h"
 
 namespace tippick::cli {
@@ -88,6 +89,29 @@ void CheckFileLimits(const PlanningProblem& p, const std::string& object_path) {
   if (p.object.polygon.vertices().size() > limits::kMaxVertices) {
     ThrowInvalidData(object_path + ": more than " + std::to_string(limits::kMaxVertices) + " vertices for a plan file");
   }
+}
+
+// Refuses a solved plan the arm cannot execute (out of its reach or joint limits, or
+// needing more than its motors' torque at some waypoint): the plan becomes infeasible
+// with the reason. Otherwise the peak |torque| of each motor over the waypoints, N m.
+std::optional<Vec2> CheckOnArm(Plan& plan, const DdArm& arm, bool analytic) {
+  std::string why;
+  const PlanTrajectory timed = TimePlan(plan, EndEffectorLimits{}, arm);
+  if (!timed.ok) {
+    // The paper's procedure assumes an arm that takes any finger pose; say why this
+    // arm cannot execute it (the OMPL planners plan within the arm's reach).
+    why = "the " + std::string(analytic ? "analytic " : "") + "plan is not one the arm can execute: " + timed.reason;
+    if (analytic) why += "; the OMPL planners plan within the arm's reach and joint limits (--planner ompl:RRT)";
+  } else if (const std::optional<TorqueExcess> excess = FindTorqueExcess(plan, timed.arm, timed.waypoint_torques)) {
+    why = "the arm's motors cannot hold the plan: " + excess->reason;
+  } else {
+    return PeakTorques(timed.waypoint_torques);
+  }
+  plan.status = PlanStatus::kInfeasible;
+  plan.reason = why;
+  plan.steps.clear();
+  plan.waypoints.clear();
+  return std::nullopt;
 }
 
 int RunPlan(const PlanOptions& o) {
@@ -176,18 +200,6 @@ int RunPlan(const PlanOptions& o) {
       plan.reason += " (squeeze-free plans only; --allow-squeeze also tries the paper's model)";
     }
     plan.seed = o.seed.value_or(0);
-    if (problem.arm && plan.status == PlanStatus::kSolved) {
-      // The paper's procedure assumes an arm that takes any finger pose; say why this
-      // arm cannot execute it (the OMPL planners plan within the arm's reach).
-      const PlanTrajectory timed = TimePlan(plan, EndEffectorLimits{}, problem.arm);
-      if (!timed.ok) {
-        plan.status = PlanStatus::kInfeasible;
-        plan.reason = "the analytic plan is not one the arm can execute: " + timed.reason +
-                      "; the OMPL planners plan within the arm's reach and joint limits (--planner ompl:RRT)";
-        plan.steps.clear();
-        plan.waypoints.clear();
-      }
-    }
   } else {
     OmplPlannerOptions options;
     options.planner = ompl_name;
@@ -198,6 +210,8 @@ int RunPlan(const PlanOptions& o) {
     SetOmplConsole(o.verbose);
     plan = PlanOmpl(problem, options);
   }
+  std::optional<Vec2> peak_torque;
+  if (problem.arm && plan.status == PlanStatus::kSolved) peak_torque = CheckOnArm(plan, *problem.arm, analytic);
   if (!o.output.empty()) WritePlanFile(plan, o.output);
   if (!o.svg.empty()) WriteSvgFile(RenderStoryboardSvg(plan), o.svg);
 
@@ -211,11 +225,16 @@ int RunPlan(const PlanOptions& o) {
                                    {"planner", plan.planner},       {"seed", plan.seed},
                                    {"planning_time_s", plan.planning_time_s},
                                    {"steps", steps},                {"waypoints", plan.waypoints.size()}};
+    if (peak_torque) summary["peak_torque_nm"] = {(*peak_torque)[0], (*peak_torque)[1]};
     std::cout << summary.dump() << '\n';
   } else if (plan.status == PlanStatus::kSolved) {
     std::cout << ToString(problem.task) << " of " << object.name << ": solved, " << steps << " steps (" << regrasps
               << " regrasps), " << plan.waypoints.size() << " waypoints, verified"
               << (info.squeeze_free ? "" : "; NOTE: relies on the fingers squeezing (the paper's model)");
+    if (peak_torque) {
+      std::cout << "; peak joint torques " << Fixed((*peak_torque)[0], 3) << ", " << Fixed((*peak_torque)[1], 3)
+                << " N m (limit " << Shown(problem.arm->motors.torque_limit) << ")";
+    }
     if (!o.output.empty()) std::cout << "; written to " << o.output;
     std::cout << '\n';
   } else {

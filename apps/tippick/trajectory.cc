@@ -16,6 +16,7 @@
 #include "tippick/io/input_limits.h"
 #include "tippick/io/plan_file.h"
 #include "tippick/planning/printable.h"
+#include "tippick/trajectory/joint_torque.h"
 
 namespace tippick::cli {
 namespace {
@@ -37,12 +38,6 @@ void CheckLimit(double value, double least, const char* flag, const char* unit) 
     std::snprintf(text, sizeof text, " must be >= %g %s (> 0), got %g", least, unit, value);
     ThrowInvalidData(flag + std::string(text));
   }
-}
-
-std::string Fixed(double value, int digits) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
-  return buffer;
 }
 
 int RunTrajectory(const TrajectoryOptions& o) {
@@ -73,6 +68,15 @@ int RunTrajectory(const TrajectoryOptions& o) {
     std::cout << o.plan_path << ": no trajectory: " << PrintableText(timed.reason) << '\n';
     return kExitNo;
   }
+  if (timed.joint_space) {
+    if (const std::optional<TorqueExcess> excess = FindTorqueExcess(plan, timed.arm, timed.waypoint_torques)) {
+      std::cout << o.plan_path << ": no trajectory: the arm's motors cannot hold the plan: "
+                << PrintableText(excess->reason)
+                << "; the load is static (the object's weight through the fingers, and the arm's own), "
+                   "so a slower timing cannot lower it\n";
+      return kExitNo;
+    }
+  }
   WriteFileAtomically(o.output, [&](std::ostream& out) { WriteTrajectoryCsv(timed, o.rate_hz, out); });
 
   const std::size_t samples = SampleTimes(timed.trajectory.duration(), o.rate_hz).size();
@@ -80,10 +84,12 @@ int RunTrajectory(const TrajectoryOptions& o) {
             << Fixed(timed.trajectory.duration(), 3) << " s at " << Fixed(o.rate_hz, 1) << " Hz, ";
   if (timed.joint_space) {
     const Eigen::VectorXd speed = timed.trajectory.PeakSpeed();
+    const Vec2 torque = PeakTorques(timed.waypoint_torques);
     std::cout << "joint space of " << timed.arm.name << " (base at ["
               << Fixed(timed.arm.p_WB.x(), 4) << ", " << Fixed(timed.arm.p_WB.y(), 4)
               << "] m; peak joint speeds " << Fixed(speed[0], 3) << ", " << Fixed(speed[1], 3)
-              << " rad/s)";
+              << " rad/s; peak joint torques " << Fixed(torque[0], 3) << ", " << Fixed(torque[1], 3)
+              << " N m, limit " << Fixed(timed.arm.motors.torque_limit, 3) << ")";
   } else {
     std::cout << "end-effector space";
   }

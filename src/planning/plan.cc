@@ -53,6 +53,12 @@ const PlanContact* FindContact(const Waypoint& w, Body with) {
   return nullptr;
 }
 
+std::string WaypointLabel(const Plan& plan, int waypoint) {
+  const int step = plan.waypoints[static_cast<std::size_t>(waypoint)].step;
+  return "waypoint " + std::to_string(waypoint) + " (step " + std::to_string(step) + ", " +
+         ToString(plan.steps[static_cast<std::size_t>(step)].kind) + ")";
+}
+
 Vec2 ToWorld(const Vec3& pose, const Vec2& p_B) {
   const double c = std::cos(pose.z()), s = std::sin(pose.z());
   return Vec2(c * p_B.x() - s * p_B.y() + pose.x(), s * p_B.x() + c * p_B.y() + pose.y());

@@ -4,10 +4,11 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 
 #include "tippick/errors.h"
+#include "tippick/trajectory/joint_torque.h"
+#include "trajectory/fixed_text.h"
 
 namespace tippick {
 namespace {
@@ -17,7 +18,6 @@ constexpr double kTwoPi = 6.283185307179586;
 constexpr double kSamePoint = 1e-12;
 // Finger distance the plan must keep, as tippick verify's rule 1.
 constexpr double kDeltaTolerance = 1e-6;
-constexpr std::size_t kMaxSamples = 10'000'000;
 // Waypoints closer in time than this (s) are at the same time.
 constexpr double kSameTime = 1e-9;
 constexpr int kMaxStretchPasses = 200;
@@ -163,23 +163,8 @@ double LimitRatio(const std::vector<Eigen::VectorXd>& q, const std::vector<Eigen
   return ratio;
 }
 
-std::string Format(const char* format, double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, value);
-  std::string text = buffer;
-  // A tiny negative value prints as "-0.000..."; playback tools and diffs want "0.000...".
-  if (text[0] == '-' && text.find_first_not_of("0.", 1) == std::string::npos) text.erase(0, 1);
-  return text;
-}
-
-std::string Mm(double metres) { return Format("%.2f", metres * 1000.0) + " mm"; }
-std::string Rad(double radians) { return Format("%.3f", radians) + " rad"; }
-
-std::string StepLabel(const Plan& plan, int waypoint) {
-  const int step = plan.waypoints[waypoint].step;
-  return "waypoint " + std::to_string(waypoint) + " (step " + std::to_string(step) + ", " +
-         ToString(plan.steps[step].kind) + ")";
-}
+std::string Mm(double metres) { return FixedText("%.2f", metres * 1000.0) + " mm"; }
+std::string Rad(double radians) { return FixedText("%.3f", radians) + " rad"; }
 
 // Moves a whole joint path by 2 pi k so that it fits the joint's range, or if nothing
 // fits, breaks it least. The path's shape is fixed by continuity; only k is free.
@@ -253,7 +238,7 @@ std::optional<ArmProblem> JointPath(const Plan& plan, const std::vector<EndEffec
       if (angle >= limits.min && angle <= limits.max) continue;
       const double bound = angle < limits.min ? limits.min : limits.max;
       out.waypoint = k;
-      out.reason = StepLabel(plan, k) + ": " + joint_names[j] + " = " + Rad(angle) +
+      out.reason = WaypointLabel(plan, k) + ": " + joint_names[j] + " = " + Rad(angle) +
                    " is beyond its limit " + Rad(bound) + " by " + Rad(std::abs(angle - bound)) +
                    " (the arm's range is [" + Rad(limits.min) + ", " + Rad(limits.max) + "])";
       return out;
@@ -263,12 +248,12 @@ std::optional<ArmProblem> JointPath(const Plan& plan, const std::vector<EndEffec
     const double wanted = arm.link_a + reach_error[first];
     const std::string what = arm.p_JF1_E.isZero() ? "finger 1" : "finger 1's pin J";
     out.waypoint = first;
-    out.reason = StepLabel(plan, first) + " is out of the arm's reach by " +
+    out.reason = WaypointLabel(plan, first) + " is out of the arm's reach by " +
                  Mm(std::abs(reach_error[first])) + ": the arm keeps " + what + " " +
                  Mm(arm.link_a) + " from its motor axis, the plan needs " + Mm(wanted) +
                  " (tolerance " + Mm(arm.reach_tolerance) + "); " + std::to_string(out_of_reach) +
                  " of " + std::to_string(n) + " waypoints are out of reach, the worst by " +
-                 Mm(std::abs(reach_error[worst])) + " at " + StepLabel(plan, worst);
+                 Mm(std::abs(reach_error[worst])) + " at " + WaypointLabel(plan, worst);
     const StepKind kind = plan.steps[plan.waypoints[first].step].kind;
     if (kind == StepKind::kLift || kind == StepKind::kTouchdown) {
       out.reason +=
@@ -532,8 +517,8 @@ std::vector<EndEffectorPose> EndEffectorPath(const Plan& plan) {
     const double distance = p_F1F2.norm();
     if (!(std::abs(distance - plan.delta) <= kDeltaTolerance)) {
       ThrowInvalidData("waypoints[" + std::to_string(i) + "].fingers: the fingers are " +
-                       Format("%.9g", distance) + " m apart, gripper.delta is " +
-                       Format("%.9g", plan.delta) + " m (see tippick verify)");
+                       FixedText("%.9g", distance) + " m apart, gripper.delta is " +
+                       FixedText("%.9g", plan.delta) + " m (see tippick verify)");
     }
     double phi = std::atan2(p_F1F2.y(), p_F1F2.x());
     if (i > 0) phi = NearestBranch(phi, previous_phi);
@@ -567,7 +552,7 @@ PlanTrajectory TimePlan(const Plan& plan, const EndEffectorLimits& limits,
   }
   for (std::size_t i = 1; i < plan.waypoints.size(); ++i) {
     if (!(plan.waypoints[i].t >= plan.waypoints[i - 1].t)) {
-      ThrowInvalidData("waypoints[" + std::to_string(i) + "].t: " + Format("%.9g", plan.waypoints[i].t) +
+      ThrowInvalidData("waypoints[" + std::to_string(i) + "].t: " + FixedText("%.9g", plan.waypoints[i].t) +
                        " s is before the previous waypoint's");
     }
   }
@@ -586,6 +571,14 @@ PlanTrajectory TimePlan(const Plan& plan, const EndEffectorLimits& limits,
       out.failed_waypoint = problem->waypoint;
       return out;
     }
+    std::vector<Vec2> q;
+    for (const Eigen::VectorXd& point : points) q.push_back(Vec2(point[0], point[1]));
+    PlanTorques torques = PlanJointTorques(plan, out.arm, q);
+    if (!torques.ok) {
+      out.reason = torques.reason;
+      return out;
+    }
+    out.waypoint_torques = std::move(torques.tau);
     out.joint_space = true;
     coordinate_limits.max_speed =
         Eigen::Vector2d(out.arm.theta1.max_speed, out.arm.theta2.max_speed);
@@ -601,96 +594,16 @@ PlanTrajectory TimePlan(const Plan& plan, const EndEffectorLimits& limits,
         Eigen::Vector3d(limits.max_linear_acceleration, limits.max_linear_acceleration,
                         limits.max_angular_acceleration);
   }
-  for (const Waypoint& w : plan.waypoints) out.plan_times.push_back(w.t - plan.waypoints.front().t);
+  for (const Waypoint& w : plan.waypoints) {
+    out.plan_times.push_back(w.t - plan.waypoints.front().t);
+    out.waypoint_steps.push_back(w.step);
+  }
+  for (const PlanStep& step : plan.steps) out.step_kinds.push_back(step.kind);
   TimedPath timed = TimeAtPlanTimes(points, out.plan_times, coordinate_limits, &out.stretch);
   out.trajectory = std::move(timed.trajectory);
   out.waypoint_times = std::move(timed.point_times);
   out.ok = true;
   return out;
-}
-
-// --- sampling and files -------------------------------------------------------------
-
-std::vector<double> SampleTimes(double duration, double rate_hz) {
-  if (!(std::isfinite(rate_hz) && rate_hz > 0.0)) ThrowInvalidData("sample rate must be > 0 Hz");
-  const double count = std::floor(duration * rate_hz) + 2.0;
-  if (!(count <= static_cast<double>(kMaxSamples))) {
-    ThrowInvalidData("sampling " + Format("%.6g", duration) + " s at " + Format("%.6g", rate_hz) +
-                     " Hz would give more than " + std::to_string(kMaxSamples) + " samples");
-  }
-  std::vector<double> times;
-  // i / rate rather than a running sum, so late samples do not drift.
-  for (std::size_t i = 0;; ++i) {
-    const double t = static_cast<double>(i) / rate_hz;
-    if (!(t < duration - 1e-9) && i > 0) break;
-    times.push_back(t);
-  }
-  if (duration > times.back()) times.push_back(duration);
-  return times;
-}
-
-double PlanTimeAt(const PlanTrajectory& timed, double t) {
-  const std::vector<double>& m = timed.waypoint_times;
-  const std::vector<double>& p = timed.plan_times;
-  if (m.empty() || m.size() != p.size()) return t;
-  if (t <= m.front()) return p.front();
-  if (t >= m.back()) return p.back();
-  const std::size_t k = static_cast<std::size_t>(std::upper_bound(m.begin(), m.end(), t) - m.begin());
-  const double u = (t - m[k - 1]) / (m[k] - m[k - 1]);  // m[k] > t >= m[k - 1]
-  return p[k - 1] + u * (p[k] - p[k - 1]);
-}
-
-std::vector<std::string> TrajectoryColumns(const PlanTrajectory& timed) {
-  std::vector<std::string> columns{"time_s",      "x_m",         "y_m",         "phi_rad",
-                                   "finger1_x_m", "finger1_y_m", "finger2_x_m", "finger2_y_m"};
-  if (timed.joint_space) {
-    columns.insert(columns.end(), {"theta1_rad", "theta2_rad", "theta1_rad_s", "theta2_rad_s"});
-  } else {
-    columns.insert(columns.end(), {"x_m_s", "y_m_s", "phi_rad_s"});
-  }
-  columns.push_back("plan_time_s");
-  return columns;
-}
-
-std::vector<double> TrajectoryRow(const PlanTrajectory& timed, double t) {
-  const Eigen::VectorXd q = timed.trajectory.Position(t);
-  const Eigen::VectorXd q_dot = timed.trajectory.Velocity(t);
-  EndEffectorPose pose;
-  if (timed.joint_space) {
-    pose = DdArmForward(timed.arm, Vec2(q[0], q[1]));
-  } else {
-    pose = EndEffectorPose{Vec2(q[0], q[1]), q[2]};
-  }
-  const Vec2 p_WF2 = pose.p_WF1 + timed.delta * Vec2(std::cos(pose.phi), std::sin(pose.phi));
-  std::vector<double> row{t,         pose.p_WF1.x(), pose.p_WF1.y(),
-                          pose.phi,  pose.p_WF1.x(), pose.p_WF1.y(),
-                          p_WF2.x(), p_WF2.y()};
-  // Joint angles are columns of their own; end-effector coordinates already are.
-  if (timed.joint_space) row.insert(row.end(), q.data(), q.data() + q.size());
-  row.insert(row.end(), q_dot.data(), q_dot.data() + q_dot.size());
-  row.push_back(PlanTimeAt(timed, t));
-  return row;
-}
-
-void WriteTrajectoryCsv(const PlanTrajectory& timed, double rate_hz, std::ostream& csv) {
-  if (!timed.ok) throw std::invalid_argument("TrajectoryCsv: the plan was not timed");
-  const std::vector<std::string> columns = TrajectoryColumns(timed);
-  for (std::size_t c = 0; c < columns.size(); ++c) csv << (c ? "," : "") << columns[c];
-  csv << '\n';
-  for (const double t : SampleTimes(timed.trajectory.duration(), rate_hz)) {
-    if (!csv) return;
-    const std::vector<double> row = TrajectoryRow(timed, t);
-    csv << Format("%.6f", row[0]);
-    for (std::size_t c = 1; c + 1 < row.size(); ++c) csv << ',' << Format("%.9f", row[c]);
-    csv << ',' << Format("%.6f", row.back());
-    csv << '\n';
-  }
-}
-
-std::string TrajectoryCsv(const PlanTrajectory& timed, double rate_hz) {
-  std::ostringstream csv;
-  WriteTrajectoryCsv(timed, rate_hz, csv);
-  return csv.str();
 }
 
 }  // namespace tippick

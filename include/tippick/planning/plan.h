@@ -140,6 +140,10 @@ void ReverseIntoPlace(Plan& plan);
 /// with no such tip keeps its times to the bit.
 void SlowStopsNearBalance(Plan* plan);
 
+/// "waypoint K (step S, KIND)", how messages name waypoint K of `plan` (its step index
+/// must be valid).
+std::string WaypointLabel(const Plan& plan, int waypoint);
+
 /// World position of body point p_B at pose (x, y, theta).
 Vec2 ToWorld(const Vec3& pose, const Vec2& p_B);
 

@@ -121,17 +121,33 @@ struct PlanTrajectory {
   std::vector<double> waypoint_times;  ///< s, when the motion passes each plan waypoint
   std::vector<double> plan_times;      ///< s, the plan's own time of each waypoint (from its first)
   StretchReport stretch;               ///< the intervals the limits made longer
+  std::vector<int> waypoint_steps;     ///< each waypoint's index into the plan's steps
+  std::vector<StepKind> step_kinds;    ///< the kind of each plan step
+  std::vector<Vec2> waypoint_torques;  ///< N m, (M1, M2) at each waypoint, when joint_space
+                                       ///< (PlanJointTorques, trajectory/joint_torque.h: static)
 };
 
 /// The plan's time at motion time t: piecewise linear between the waypoints' motion
 /// times and their plan times (t itself where nothing was stretched).
 double PlanTimeAt(const PlanTrajectory& timed, double t);
 
+/// Joint torques (M1, M2) at motion time t, N m: the waypoints' static torques, piecewise
+/// linear in time between them (so in plan time too), hence never beyond the waypoints'
+/// own; zero without an arm.
+Vec2 TorqueAt(const PlanTrajectory& timed, double t);
+
+/// Index of the plan step the motion is in at time t: the step of the waypoint that ends
+/// the interval holding t (the waypoint's own at a waypoint's time).
+int StepAt(const PlanTrajectory& timed, double t);
+
 /// Times a solved plan: in joint space under the arm's joint limits when `arm` is
 /// given (its base placed first), else in (x, y, phi) under `limits`. The plan's own
 /// waypoint times are the time law (TimeAtPlanTimes): only intervals that would break
-/// a limit are stretched, and `stretch` says so. Outcomes (plan not solved, waypoint out of reach or
-/// beyond a joint limit) are values; a malformed plan throws InputError.
+/// a limit are stretched, and `stretch` says so. In joint space it also gives each
+/// waypoint's static joint torques; it does not check them against the torque limit
+/// (FindTorqueExcess does). Outcomes (plan not solved, waypoint out of reach or beyond a
+/// joint limit, a waypoint no finger forces hold) are values; a malformed plan throws
+/// InputError.
 PlanTrajectory TimePlan(const Plan& plan, const EndEffectorLimits& limits,
                         const std::optional<DdArm>& arm);
 
@@ -141,15 +157,18 @@ std::vector<double> SampleTimes(double duration, double rate_hz);
 
 /// CSV column names, units in the names: time_s, x_m, y_m, phi_rad, finger1_x_m,
 /// finger1_y_m, finger2_x_m, finger2_y_m, then theta1_rad, theta2_rad, theta1_rad_s,
-/// theta2_rad_s in joint space, or x_m_s, y_m_s, phi_rad_s without an arm, and last
-/// plan_time_s (PlanTimeAt).
+/// theta2_rad_s, tau1_nm, tau2_nm in joint space, or x_m_s, y_m_s, phi_rad_s without an
+/// arm; then plan_time_s (PlanTimeAt); in joint space last step_index and step_kind
+/// (StepAt: the step's index and its plan file word, "tip").
 std::vector<std::string> TrajectoryColumns(const PlanTrajectory& timed);
 
-/// One sample at time t, in TrajectoryColumns' order.
+/// One sample at time t: the numbers of TrajectoryColumns' columns in their order, every
+/// column but step_kind (the word of step_index's kind, which WriteTrajectoryCsv adds).
 std::vector<double> TrajectoryRow(const PlanTrajectory& timed, double t);
 
-/// The CSV document: header, one row per SampleTimes entry; time as %.6f, every other
-/// value as %.9f (no exponents, no "-0").
+/// The CSV document: header, one row per SampleTimes entry; time_s and plan_time_s as
+/// %.6f, step_index as a whole number, step_kind as a word, every other value as %.9f
+/// (no exponents, no "-0").
 std::string TrajectoryCsv(const PlanTrajectory& timed, double rate_hz);
 
 /// Streams TrajectoryCsv to `out` row by row (a long trajectory is never held whole);
@@ -163,7 +182,8 @@ struct TrajectorySamples {
   std::vector<std::array<Vec2, 2>> fingers;    ///< finger1 and finger2 columns, m
 };
 
-/// The samples of TrajectoryCsv text (`name` for messages); throws
+/// The samples of TrajectoryCsv text (`name` for messages); other columns (joint angles,
+/// torques, steps) are read past, so a joint-space file reads as well. Throws
 /// InputError(kInvalidData) naming the line for a missing column, a bad number, a row
 /// of the wrong length or times that do not increase.
 TrajectorySamples ParseTrajectoryCsv(const std::string& text, const std::string& name);
