@@ -124,6 +124,27 @@ grep -q "not one the arm can execute" "$tmp/out" || { echo "FAIL: analytic plan 
 expect 66 "no/such/arm.yaml" -- plan "$CYL" --delta 0.0505 --planner ompl:RRT --arm no/such/arm.yaml
 printf 'name: bad\nlink_a: -1\n' > "$tmp/bad_arm.yaml"
 expect 65 "link_a" -- plan "$CYL" --delta 0.0505 --planner ompl:RRT --arm "$tmp/bad_arm.yaml"
+# Joint torques: the CSV's columns; an arm whose motors are too weak for the plan is
+# refused by plan (infeasible, the waypoint, step, motor and figure named) and by
+# trajectory (no file written: a slower timing cannot lower a static load).
+head -1 "$tmp/arm_plan.csv" | grep -q ',theta2_rad_s,tau1_nm,tau2_nm,plan_time_s,step_index,step_kind$' \
+  || { echo "FAIL: trajectory --arm CSV lacks the torque and step columns"; failures=$((failures + 1)); }
+sed 's/torque_limit: 0.5 /torque_limit: 0.02 /' data/arms/dd_arm.yaml >"$tmp/weak_arm.yaml"
+expect 1 "" -- plan "$CYL" --delta 0.0505 --planner ompl:RRT --arm "$tmp/weak_arm.yaml" -o "$tmp/weak_plan.json"
+grep -q "infeasible: the arm's motors cannot hold the plan: waypoint [0-9]* (step [0-9]*, [a-z]*): M[12] needs [0-9.]* N m, over the arm's 0.02 N m limit" "$tmp/out" \
+  || { echo "FAIL: plan --arm does not refuse a plan over the torque limit:"; cat "$tmp/out"; failures=$((failures + 1)); }
+grep -q '"status": "infeasible"' "$tmp/weak_plan.json" || { echo "FAIL: the torque-refused plan file is not infeasible"; failures=$((failures + 1)); }
+expect 1 "" -- trajectory "$tmp/arm_plan.json" --arm "$tmp/weak_arm.yaml" -o "$tmp/weak.csv"
+grep -q "no trajectory: the arm's motors cannot hold the plan: waypoint [0-9]* (step [0-9]*, [a-z]*): M[12] needs .* over the arm's 0.02 N m limit.*a slower timing cannot lower it" "$tmp/out" \
+  || { echo "FAIL: trajectory --arm does not refuse a plan over the torque limit:"; cat "$tmp/out"; failures=$((failures + 1)); }
+[ "$(wc -l <"$tmp/out")" = 1 ] || { echo "FAIL: the torque refusal is not one line"; failures=$((failures + 1)); }
+[ ! -e "$tmp/weak.csv" ] || { echo "FAIL: trajectory over the torque limit wrote its output"; failures=$((failures + 1)); }
+sed 's/^modules: .*/modules: {m1: 3, m2: 3}/' data/arms/dd_arm.yaml >"$tmp/same_modules.yaml"
+expect 65 "same_modules.yaml,modules.m2,distinct" -- trajectory "$tmp/arm_plan.json" --arm "$tmp/same_modules.yaml" -o "$tmp/m.csv"
+sed 's/^serial: .*/serial: {baud: 12.5}/' data/arms/dd_arm.yaml >"$tmp/bad_baud.yaml"
+expect 65 "bad_baud.yaml,serial.baud,whole baud rate" -- trajectory "$tmp/arm_plan.json" --arm "$tmp/bad_baud.yaml" -o "$tmp/m.csv"
+sed 's/^end_effector: {mass: 0.030/end_effector: {mass: -1/' data/arms/dd_arm.yaml >"$tmp/bad_mass.yaml"
+expect 65 "bad_mass.yaml,end_effector.mass,kg" -- plan "$CYL" --delta 0.0505 --planner ompl:RRT --arm "$tmp/bad_mass.yaml"
 
 # simulate: a noise-free replay of a verified plan succeeds, with the JSON contract;
 # bad noise specs and options are errors; a suite writes its three reports.

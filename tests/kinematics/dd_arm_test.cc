@@ -137,6 +137,76 @@ TEST_CASE("M1 alone moves finger 1 on the circle about the axis with phi fixed",
   CHECK((moved.p_WF1 - start.p_WF1).norm() == Approx(2 * arm.link_a * std::sin(0.125)));
 }
 
+// (finger1_x, finger1_y, phi) as one vector.
+Vec3 PoseVector(const DdArm& arm, const Vec2& q) {
+  const EndEffectorPose pose = DdArmForward(arm, q);
+  return Vec3(pose.p_WF1.x(), pose.p_WF1.y(), pose.phi);
+}
+
+TEST_CASE("holding torques do the virtual work of the wrench (finite differences)", "[kinematics][torque]") {
+  // tau . dq = -F . d(pose): per joint, tau_j = -F . (pose(q + h e_j) - pose(q - h e_j)) / 2h.
+  std::mt19937 rng(20261222);
+  std::uniform_real_distribution<double> angle(-3.0, 3.0), force(-2.0, 2.0);
+  const double h = 1e-6;
+  for (const DdArm& arm : {PaperArm(), OffsetArm()}) {
+    for (int i = 0; i < 500; ++i) {
+      const Vec2 q(angle(rng), angle(rng));
+      const Wrench F(force(rng), force(rng), 0.05 * force(rng));
+      const Vec2 tau = DdArmHoldingTorque(arm, q, F);
+      for (int j = 0; j < 2; ++j) {
+        Vec2 dq = Vec2::Zero();
+        dq[j] = h;
+        const double work = -F.dot(PoseVector(arm, q + dq) - PoseVector(arm, q - dq)) / (2 * h);
+        REQUIRE(tau[j] == Approx(work).margin(1e-8));
+      }
+    }
+  }
+}
+
+TEST_CASE("holding torques of a hand-computed case", "[kinematics][torque]") {
+  // Finger 1 at J, link a along +x (theta1 = 0): a weight W hanging at finger 1 needs
+  // W L_a on M1 and nothing on M2; a pure moment M on the end-effector needs -M on M2.
+  const DdArm arm = PaperArm();
+  const Vec2 q(0.0, 0.7);
+  const Vec2 hang = DdArmHoldingTorque(arm, q, Wrench(0.0, -2.0, 0.0));
+  CHECK(hang[0] == Approx(2.0 * 0.05).epsilon(1e-12));
+  CHECK(hang[1] == Approx(0.0).margin(1e-15));
+  const Vec2 twist = DdArmHoldingTorque(arm, q, Wrench(0.0, 0.0, 0.03));
+  CHECK(twist[0] == Approx(0.0).margin(1e-15));
+  CHECK(twist[1] == Approx(-0.03).epsilon(1e-12));
+  // Link a straight up (theta1 = pi/2): a horizontal pull F_x at J needs F_x L_a on M1.
+  const Vec2 pull = DdArmHoldingTorque(arm, Vec2(kPi / 2, 0.0), Wrench(1.5, 0.0, 0.0));
+  CHECK(pull[0] == Approx(1.5 * 0.05).epsilon(1e-12));
+}
+
+TEST_CASE("gravity torques are the gradient of the parts' potential energy", "[kinematics][torque]") {
+  DdArm arm = OffsetArm();
+  arm.end_effector = PartMass{0.03, Vec2(0.025, 0.004)};
+  arm.link_a_mass = PartMass{0.01, Vec2(0.02, -0.003)};
+  const double g = 9.81;
+  // V = g (m_E y_CE + m_a y_Ca), each CoM from the forward kinematics.
+  const auto potential = [&](const Vec2& q) {
+    const EndEffectorPose pose = DdArmForward(arm, q);
+    const double y_e = (pose.p_WF1 + Rotate(pose.phi, arm.end_effector.com)).y();
+    const double y_a = (arm.p_WB + Rotate(q[0], arm.link_a_mass.com)).y();
+    return g * (arm.end_effector.mass * y_e + arm.link_a_mass.mass * y_a);
+  };
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> angle(-3.0, 3.0);
+  const double h = 1e-6;
+  for (int i = 0; i < 500; ++i) {
+    const Vec2 q(angle(rng), angle(rng));
+    const Vec2 tau = DdArmGravityTorque(arm, q, g);
+    for (int j = 0; j < 2; ++j) {
+      Vec2 dq = Vec2::Zero();
+      dq[j] = h;
+      REQUIRE(tau[j] == Approx((potential(q + dq) - potential(q - dq)) / (2 * h)).margin(1e-9));
+    }
+  }
+  // Massless parts load nothing.
+  CHECK(DdArmGravityTorque(OffsetArm(), Vec2(0.3, 0.4), g).isZero(0.0));
+}
+
 TEST_CASE("NearestBranch moves an angle by whole turns only", "[kinematics]") {
   CHECK(NearestBranch(0.1, 6.0) == Approx(0.1 + 2 * kPi));
   CHECK(NearestBranch(0.1, -6.0) == Approx(0.1 - 2 * kPi));
@@ -157,7 +227,13 @@ TEST_CASE("the bundled arm file holds the paper's motor facts", "[kinematics][ar
   CHECK(arm.motors.torque_error == 0.2);
   CHECK(arm.theta1.min < arm.theta1.max);
   CHECK(arm.theta2.max_speed > 0.0);
+  CHECK(arm.motors.m1_module == 0);
+  CHECK(arm.motors.m2_module == 1);
+  CHECK(arm.motors.baud == 115200);
+  CHECK(arm.end_effector.mass > 0.0);  // an estimate, marked as such in the file
+  CHECK(arm.link_a_mass.mass > 0.0);
 }
+
 
 const char* const kMinimalArm = R"(
 link_a: 0.04
@@ -179,6 +255,27 @@ TEST_CASE("a minimal arm file takes the defaults", "[kinematics][arm_file]") {
   CHECK(arm.theta1.max_acceleration == 6.0);
   CHECK(arm.theta2.max_speed == 2.0);
   CHECK(arm.motors.torque_limit == 0.5);
+  CHECK(arm.end_effector.mass == 0.0);
+  CHECK(arm.link_a_mass.mass == 0.0);
+  CHECK(arm.motors.m1_module == 0);
+  CHECK(arm.motors.m2_module == 1);
+  CHECK(arm.motors.baud == 115200);
+}
+
+TEST_CASE("an arm file gives part masses, module ids and the baud rate", "[kinematics][arm_file]") {
+  const DdArm arm = ParseArmYaml(std::string(kMinimalArm) +
+                                     "end_effector: {mass: 0.02, com: [0.03, -0.001]}\n"
+                                     "link_a_mass: {mass: 0.005}\n"
+                                     "modules: {m1: 7, m2: 63}\n"
+                                     "serial: {baud: 921600}\n",
+                                 "arms/full.yaml");
+  CHECK(arm.end_effector.mass == 0.02);
+  CHECK(arm.end_effector.com == Vec2(0.03, -0.001));
+  CHECK(arm.link_a_mass.mass == 0.005);
+  CHECK(arm.link_a_mass.com.isZero(0.0));
+  CHECK(arm.motors.m1_module == 7);
+  CHECK(arm.motors.m2_module == 63);
+  CHECK(arm.motors.baud == 921600);
 }
 
 TEST_CASE("bad arm files are rejected with the field named", "[kinematics][arm_file]") {
@@ -223,6 +320,17 @@ TEST_CASE("bad arm files are rejected with the field named", "[kinematics][arm_f
       {head + joints + "motors: {torque_error: 1.5}\n", "motors.torque_error: must be a fraction"},
       {head + joints + "motors: {gearbox: 10}\n", "motors.gearbox: unknown field"},
       {head + joints + "name: [a, b]\n", "name: expected a string"},
+      {head + joints + "modules: {m1: 1, m2: 1}\n", "modules.m2: M1 and M2 must have distinct module ids"},
+      {head + joints + "modules: {m2: 0}\n", "modules.m2: M1 and M2 must have distinct module ids"},
+      {head + joints + "modules: {m1: 64}\n", "modules.m1: must be a whole module id from 0 to 63"},
+      {head + joints + "modules: {m1: 2.5}\n", "modules.m1: must be a whole module id"},
+      {head + joints + "modules: {m3: 2}\n", "modules.m3: unknown field"},
+      {head + joints + "serial: {baud: 0}\n", "serial.baud: must be a whole baud rate from 300"},
+      {head + joints + "serial: {}\n", "serial: missing required field 'baud'"},
+      {head + joints + "end_effector: {mass: -0.1}\n", "end_effector.mass: must be from 0 to 10 kg"},
+      {head + joints + "end_effector: {com: [0, 0]}\n", "end_effector: missing required field 'mass'"},
+      {head + joints + "link_a_mass: {mass: 0.01, com: [0, 1e9]}\n", "link_a_mass.com[1]: must be from"},
+      {head + joints + "end_effector: {mass: 0.01, inertia: 1}\n", "end_effector.inertia: unknown field"},
   };
   for (const auto& [text, expected] : cases) {
     INFO(text);

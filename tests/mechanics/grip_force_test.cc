@@ -108,5 +108,91 @@ TEST_CASE("grip force: basic-solution enumeration agrees with CGAL's exact LP", 
   CHECK(feasible >= 50);  // the sample exercises the minimisation, not only infeasibility
 }
 
+// The forces' checks: they balance gravity (closed form: the contacts' total force is
+// (0, m g) and their moment about the origin m g com_x), each lies in its cone, and
+// the counted normal parts sum to the reported total.
+void CheckForces(const std::vector<Contact>& contacts, const std::vector<bool>& counted, const Vec2& com,
+                 const GripForces& grip) {
+  Vec2 total = Vec2::Zero();
+  double moment = 0.0, normal_sum = 0.0;
+  REQUIRE(grip.f_W.size() == contacts.size());
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
+    const Vec2 n = contacts[c].n_W.normalized(), t(-n.y(), n.x());
+    const Vec2& f = grip.f_W[c];
+    total += f;
+    moment += Cross(contacts[c].p_W, f);
+    CHECK(f.dot(n) >= -1e-9 * kWeight);
+    CHECK(std::abs(f.dot(t)) <= contacts[c].mu * f.dot(n) + 1e-9 * kWeight);
+    if (counted[c]) normal_sum += f.dot(n);
+  }
+  CHECK(total.x() == Approx(0.0).margin(1e-9 * kWeight));
+  CHECK(total.y() == Approx(kWeight).epsilon(1e-9));
+  CHECK(moment == Approx(kWeight * com.x()).margin(1e-9 * kWeight));
+  CHECK(normal_sum == Approx(grip.normal_total).epsilon(1e-9).margin(1e-12));
+}
+
+TEST_CASE("grip forces: a finger right under the CoM pushes straight up with the weight", "[mechanics][grip]") {
+  const std::vector<Contact> contacts{At(0.02, 0, 0, 1, 0.5), At(0.0, 0.03, 0, -1, 0.5)};
+  const GripForces grip = MinimumNormalForces(contacts, {true, true}, kMass, Vec2(0.02, 0.01));
+  REQUIRE(grip.balanced);
+  CHECK(grip.f_W[0].x() == Approx(0.0).margin(1e-12));
+  CHECK(grip.f_W[0].y() == Approx(kWeight).epsilon(1e-12));
+  CHECK(grip.f_W[1].norm() == Approx(0.0).margin(1e-12));
+}
+
+TEST_CASE("grip forces: the frictionless cantilever's forces are the lever rule's", "[mechanics][grip]") {
+  // As above: N2 = W (L - d) / d down at finger 2, N1 = W + N2 up at finger 1.
+  const double d = 0.005, L = 0.06;
+  const std::vector<Contact> contacts{At(d, 0, 0, 1, 0.0), At(0, 0.01, 0, -1, 0.0)};
+  const GripForces grip = MinimumNormalForces(contacts, {true, true}, kMass, Vec2(L, 0.02));
+  REQUIRE(grip.balanced);
+  const double n2 = kWeight * (L - d) / d;
+  CHECK(grip.f_W[0].y() == Approx(kWeight + n2).epsilon(1e-9));
+  CHECK(grip.f_W[1].y() == Approx(-n2).epsilon(1e-9));
+  CHECK(grip.f_W[0].x() == Approx(0.0).margin(1e-12));
+  CHECK(grip.f_W[1].x() == Approx(0.0).margin(1e-12));
+}
+
+TEST_CASE("grip forces: no distribution gives no forces", "[mechanics][grip]") {
+  const GripForces grip = MinimumNormalForces({At(0, 0.02, 1, 0, 0.0)}, {true}, kMass, Vec2(0.02, 0.02));
+  CHECK_FALSE(grip.balanced);
+  CHECK(std::isinf(grip.normal_total));
+  CHECK(grip.f_W[0].isZero(0.0));
+}
+
+TEST_CASE("grip forces balance gravity inside their cones at the LP's minimum", "[mechanics][grip]") {
+  std::mt19937_64 rng(20261222);
+  std::uniform_real_distribution<double> coord(-0.05, 0.05), angle(-M_PI, M_PI), mu(0.0, 0.9);
+  std::uniform_int_distribution<int> count(1, 4);
+  int feasible = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    std::vector<Contact> contacts;
+    std::vector<bool> counted;
+    const int n = count(rng);
+    for (int c = 0; c < n; ++c) {
+      const double a = angle(rng);
+      const double m = c % 4 == 3 ? 0.0 : mu(rng);
+      // Unnormalised normals too: the forces are measured along the unit normal.
+      const double len = 0.5 + (c % 3);
+      contacts.push_back(At(coord(rng), coord(rng), len * std::cos(a), len * std::sin(a), m));
+      counted.push_back(c % 2 == 1 || c == n - 1);  // the fingers: some contacts, not all
+    }
+    const Vec2 com(coord(rng), coord(rng));
+    const GripForces grip = MinimumNormalForces(contacts, counted, kMass, com);
+    const double lp = MinimumNormalForceLP(contacts, counted, kMass, com);
+    INFO("trial " << trial);
+    CHECK(grip.normal_total == MinimumNormalForce(contacts, counted, kMass, com));
+    if (std::isinf(lp)) {
+      CHECK_FALSE(grip.balanced);
+      continue;
+    }
+    ++feasible;
+    REQUIRE(grip.balanced);
+    CHECK(grip.normal_total == Approx(lp).epsilon(1e-7).margin(1e-9));
+    CheckForces(contacts, counted, com, grip);
+  }
+  CHECK(feasible >= 50);
+}
+
 }  // namespace
 }  // namespace tippick

@@ -4,10 +4,12 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "tippick/errors.h"
+#include "tippick/trajectory/joint_torque.h"
 
 namespace tippick {
 namespace {
@@ -300,7 +302,9 @@ TEST_CASE("a plan the arm can follow is timed in joint space", "[trajectory]") {
   REQUIRE(timed.joint_space);
   CHECK(timed.arm.p_WB == kPole);
   CHECK(TrajectoryColumns(timed)[11] == "theta2_rad_s");
-  CHECK(TrajectoryColumns(timed).back() == "plan_time_s");
+  CHECK(TrajectoryColumns(timed)[13] == "tau2_nm");
+  CHECK(TrajectoryColumns(timed)[14] == "plan_time_s");
+  CHECK(TrajectoryColumns(timed).back() == "step_kind");
   CheckSampledLimits(timed, {"theta1_rad", "theta2_rad"}, {1.0, 1.5}, {4.0, 5.0});
 
   const std::vector<std::vector<double>> rows = Sample(timed, 100.0);
@@ -464,12 +468,19 @@ TEST_CASE("the CSV is deterministic, with units in the header and no negative ze
   const std::string csv = TrajectoryCsv(timed, 100.0);
   CHECK(csv == TrajectoryCsv(TimePlan(PickPlan(false), EndEffectorLimits{}, TestArm()), 100.0));
   CHECK(csv.rfind("time_s,x_m,y_m,phi_rad,finger1_x_m,finger1_y_m,finger2_x_m,finger2_y_m,"
-                  "theta1_rad,theta2_rad,theta1_rad_s,theta2_rad_s,plan_time_s\n0.000000,",
+                  "theta1_rad,theta2_rad,theta1_rad_s,theta2_rad_s,tau1_nm,tau2_nm,plan_time_s,"
+                  "step_index,step_kind\n0.000000,",
                   0) == 0);
   CHECK(csv.find("-0.000000000,") == std::string::npos);
   CHECK(csv.find("-0.000000000\n") == std::string::npos);
-  const std::string body = csv.substr(csv.find('\n') + 1);
-  CHECK(body.find_first_not_of("0123456789.,-\n") == std::string::npos);  // no exponents, nan, inf
+  std::istringstream body(csv.substr(csv.find('\n') + 1));
+  for (std::string line; std::getline(body, line);) {
+    // Numbers but the last column, the step's word.
+    const std::size_t last = line.rfind(',');
+    REQUIRE(line.substr(0, last).find_first_not_of("0123456789.,-") == std::string::npos);  // no exponents, nan, inf
+    const std::string kind = line.substr(last + 1);
+    REQUIRE((kind == "approach" || kind == "tip" || kind == "regrasp" || kind == "lift"));
+  }
   const std::size_t lines = static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n'));
   CHECK(lines == 1 + SampleTimes(timed.trajectory.duration(), 100.0).size());
 }
@@ -539,10 +550,11 @@ TEST_CASE("a trajectory CSV reads back as written; bad files are one-line errors
   const TrajectorySamples samples = ParseTrajectoryCsv(csv, "t.csv");
   const std::vector<double> times = SampleTimes(timed.trajectory.duration(), 100.0);
   REQUIRE(samples.time.size() == times.size());
+  const std::size_t plan_time = ColumnIndex(timed, "plan_time_s");
   for (std::size_t i = 0; i < times.size(); ++i) {
     const std::vector<double> row = TrajectoryRow(timed, times[i]);
     REQUIRE(samples.time[i] == Approx(times[i]).margin(5e-7));
-    REQUIRE(samples.plan_time[i] == Approx(row.back()).margin(5e-7));
+    REQUIRE(samples.plan_time[i] == Approx(row[plan_time]).margin(5e-7));
     REQUIRE(samples.fingers[i][0].x() == Approx(row[4]).margin(5e-10));
     REQUIRE(samples.fingers[i][1].y() == Approx(row[7]).margin(5e-10));
   }
@@ -564,6 +576,121 @@ TEST_CASE("a trajectory CSV reads back as written; bad files are one-line errors
   CHECK(error(header + "0,0,0,0.05,0,0.5\n0.01,0,0,0.05,0,0.4\n").find("plan_time_s must not decrease") != std::string::npos);
   CHECK(error(header).find("no samples") != std::string::npos);
   CHECK(error("").find("empty") != std::string::npos);
+}
+
+// A plank held on both fingers (each under it, pushing up), carried by M1 alone along
+// the arm's circle with phi = 0: finger 1 at J = L_a (cos a, sin a), the CoM kHeldArm
+// right of finger 1. Whatever the two fingers share, they carry the plank's weight W
+// and its moment, so the end-effector bears (0, -W) and -kHeldArm W about finger 1.
+constexpr double kHeldMass = 0.2, kHeldArm = 0.005, kHeldDelta = 0.05;
+Plan HeldPlankPlan() {
+  PlanBuilder b(kHeldDelta);
+  b.Step(StepKind::kLift);
+  Plan& plan = b.plan();
+  plan.mass = kHeldMass;
+  plan.com = Vec2(kHeldArm, 0.03);
+  for (int k = 0; k < 10; ++k) {
+    const double a = 1.0 + 0.05 * k;
+    b.Add(0.05 * Vec2(std::cos(a), std::sin(a)), 0.0);
+    Waypoint& w = plan.waypoints.back();
+    const Vec2 f1 = w.fingers[0];
+    w.object_pose = Vec3(f1.x(), f1.y(), 0.0);
+    // The contacts are on the plank's underside, 2 mm above the fingers' centres.
+    w.contacts = {PlanContact{Body::kFinger1, f1 + Vec2(0, 0.002), Vec2(0, 1), 0.5},
+                  PlanContact{Body::kFinger2, w.fingers[1] + Vec2(0, 0.002), Vec2(0, 1), 0.5}};
+  }
+  return plan;
+}
+
+DdArm MassiveArm() {
+  DdArm arm = TestArm();
+  arm.base = ArmBasePlacement::kWorldPoint;
+  arm.end_effector = PartMass{0.03, Vec2(0.025, 0.0)};
+  arm.link_a_mass = PartMass{0.01, Vec2(0.025, 0.0)};
+  return arm;
+}
+
+// The closed form: tau1 = (W + m_E g) L_a cos a + m_a g 0.025 cos a, tau2 = kHeldArm W + m_E g 0.025.
+Vec2 HeldPlankTorque(double a) {
+  const double g = kStandardGravity, weight = kHeldMass * g;
+  return Vec2((weight + 0.03 * g) * 0.05 * std::cos(a) + 0.01 * g * 0.025 * std::cos(a),
+              kHeldArm * weight + 0.03 * g * 0.025);
+}
+
+TEST_CASE("joint torques of a held plank match the closed form at every waypoint", "[trajectory][torque]") {
+  const Plan plan = HeldPlankPlan();
+  const PlanTrajectory timed = TimePlan(plan, EndEffectorLimits{}, MassiveArm());
+  REQUIRE(timed.ok);
+  REQUIRE(timed.waypoint_torques.size() == plan.waypoints.size());
+  for (std::size_t k = 0; k < plan.waypoints.size(); ++k) {
+    const Vec2 expected = HeldPlankTorque(1.0 + 0.05 * static_cast<double>(k));
+    INFO("waypoint " << k);
+    CHECK(timed.waypoint_torques[k][0] == Approx(expected[0]).epsilon(1e-9));
+    CHECK(timed.waypoint_torques[k][1] == Approx(expected[1]).epsilon(1e-9));
+    // The fingers' forces themselves: up, summing to the weight.
+    const FingerForces forces = WaypointFingerForces(plan, static_cast<int>(k));
+    REQUIRE(forces.balanced);
+    CHECK((forces.f_W[0] + forces.f_W[1]).y() == Approx(kHeldMass * kStandardGravity).epsilon(1e-9));
+  }
+  const std::size_t tau1 = ColumnIndex(timed, "tau1_nm"), tau2 = ColumnIndex(timed, "tau2_nm");
+  const std::size_t step = ColumnIndex(timed, "step_index");
+  for (std::size_t k = 0; k < plan.waypoints.size(); ++k) {
+    const std::vector<double> row = TrajectoryRow(timed, timed.waypoint_times[k]);
+    CHECK(row[tau1] == Approx(timed.waypoint_torques[k][0]).epsilon(1e-12));
+    CHECK(row[tau2] == Approx(timed.waypoint_torques[k][1]).epsilon(1e-12));
+    CHECK(row[step] == 0.0);
+  }
+  // Between waypoints the torque is linear in plan time.
+  for (std::size_t k = 0; k + 1 < plan.waypoints.size(); ++k) {
+    const double t = 0.3 * timed.waypoint_times[k] + 0.7 * timed.waypoint_times[k + 1];
+    const double u = (PlanTimeAt(timed, t) - timed.plan_times[k]) / (timed.plan_times[k + 1] - timed.plan_times[k]);
+    const Vec2 expected = timed.waypoint_torques[k] + u * (timed.waypoint_torques[k + 1] - timed.waypoint_torques[k]);
+    CHECK(TorqueAt(timed, t)[0] == Approx(expected[0]).epsilon(1e-12));
+    CHECK(TorqueAt(timed, t)[1] == Approx(expected[1]).epsilon(1e-12));
+  }
+  const Vec2 peak = PeakTorques(timed.waypoint_torques);
+  CHECK(peak[0] == Approx(HeldPlankTorque(1.0)[0]).epsilon(1e-9));  // cos a falls along the path
+  CHECK_FALSE(FindTorqueExcess(plan, timed.arm, timed.waypoint_torques));
+}
+
+TEST_CASE("the torque check names the first waypoint over the limit", "[trajectory][torque]") {
+  const Plan plan = HeldPlankPlan();
+  DdArm arm = MassiveArm();
+  // Between waypoints 3 and 4's M1 torques (M2's is below both): waypoints 0 to 3 are over it.
+  arm.motors.torque_limit = 0.5 * (HeldPlankTorque(1.15)[0] + HeldPlankTorque(1.2)[0]);
+  const PlanTrajectory timed = TimePlan(plan, EndEffectorLimits{}, arm);
+  REQUIRE(timed.ok);
+  const std::optional<TorqueExcess> excess = FindTorqueExcess(plan, timed.arm, timed.waypoint_torques);
+  REQUIRE(excess);
+  REQUIRE(HeldPlankTorque(1.0)[1] < arm.motors.torque_limit);
+  CHECK(excess->waypoint == 0);
+  CHECK(excess->motor == 0);
+  CHECK(excess->count == 4);
+  CHECK(excess->torque == Approx(HeldPlankTorque(1.0)[0]).epsilon(1e-9));
+  CHECK(excess->reason.rfind("waypoint 0 (step 0, lift): M1 needs ", 0) == 0);
+  CHECK(excess->reason.find("over the arm's") != std::string::npos);
+}
+
+TEST_CASE("a joint-space CSV has step and torque columns and reads back", "[trajectory][torque]") {
+  const Plan plan = HeldPlankPlan();
+  const PlanTrajectory timed = TimePlan(plan, EndEffectorLimits{}, MassiveArm());
+  REQUIRE(timed.ok);
+  const std::string csv = TrajectoryCsv(timed, 200.0);
+  CHECK(csv.rfind("time_s,", 0) == 0);
+  CHECK(csv.find(",tau1_nm,tau2_nm,plan_time_s,step_index,step_kind\n") != std::string::npos);
+  CHECK(csv.find(",0,lift\n") != std::string::npos);
+  const TrajectorySamples samples = ParseTrajectoryCsv(csv, "held.csv");
+  CHECK(samples.time.size() == SampleTimes(timed.trajectory.duration(), 200.0).size());
+  CHECK(samples.fingers.back()[0].x() == Approx(plan.waypoints.back().fingers[0].x()).margin(1e-9));
+}
+
+TEST_CASE("a waypoint that nothing holds has no torques", "[trajectory][torque]") {
+  Plan plan = HeldPlankPlan();
+  plan.waypoints[4].contacts.pop_back();  // finger 1 alone, frictionless, off the CoM: it topples
+  plan.waypoints[4].contacts[0].mu = 0.0;
+  const PlanTrajectory timed = TimePlan(plan, EndEffectorLimits{}, MassiveArm());
+  CHECK_FALSE(timed.ok);
+  CHECK(timed.reason.rfind("waypoint 4 (step 0, lift): no finger forces", 0) == 0);
 }
 
 }  // namespace
