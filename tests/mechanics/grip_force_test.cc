@@ -20,6 +20,30 @@ Contact At(double px, double py, double nx, double ny, double mu) {
   return Contact{Vec2(px, py), Vec2(nx, ny), mu};
 }
 
+// A seeded random case: 1 to 4 contacts (a quarter frictionless, as the planners'
+// finger 2 can be), some counted, and a CoM; normals of length 0.5, 1.5 or 2.5 when
+// `scaled_normals`, else unit.
+struct GripCase {
+  std::vector<Contact> contacts;
+  std::vector<bool> counted;
+  Vec2 com;
+};
+GripCase RandomCase(std::mt19937_64& rng, bool scaled_normals) {
+  std::uniform_real_distribution<double> coord(-0.05, 0.05), angle(-M_PI, M_PI), mu(0.0, 0.9);
+  std::uniform_int_distribution<int> count(1, 4);
+  GripCase out;
+  const int n = count(rng);
+  for (int c = 0; c < n; ++c) {
+    const double a = angle(rng);
+    const double m = c % 4 == 3 ? 0.0 : mu(rng);
+    const double len = scaled_normals ? 0.5 + (c % 3) : 1.0;
+    out.contacts.push_back(At(coord(rng), coord(rng), len * std::cos(a), len * std::sin(a), m));
+    out.counted.push_back(c % 2 == 0 || c == n - 1);
+  }
+  out.com = Vec2(coord(rng), coord(rng));
+  return out;
+}
+
 // Both solvers on the same input.
 void CheckBoth(const std::vector<Contact>& contacts, const std::vector<bool>& counted, const Vec2& com,
                double expected) {
@@ -78,21 +102,9 @@ TEST_CASE("grip force: rejects bad input", "[mechanics][grip]") {
 
 TEST_CASE("grip force: basic-solution enumeration agrees with CGAL's exact LP", "[mechanics][grip]") {
   std::mt19937_64 rng(20261213);
-  std::uniform_real_distribution<double> coord(-0.05, 0.05), angle(-M_PI, M_PI), mu(0.0, 0.9);
-  std::uniform_int_distribution<int> count(1, 4);
   int feasible = 0;
   for (int trial = 0; trial < 400; ++trial) {
-    std::vector<Contact> contacts;
-    std::vector<bool> counted;
-    const int n = count(rng);
-    for (int c = 0; c < n; ++c) {
-      const double a = angle(rng);
-      // A quarter of the contacts are frictionless, as the planners' finger 2 can be.
-      const double m = c % 4 == 3 ? 0.0 : mu(rng);
-      contacts.push_back(At(coord(rng), coord(rng), std::cos(a), std::sin(a), m));
-      counted.push_back(c % 2 == 0 || c == n - 1);
-    }
-    const Vec2 com(coord(rng), coord(rng));
+    const auto [contacts, counted, com] = RandomCase(rng, /*scaled_normals=*/false);
     const double fast = MinimumNormalForce(contacts, counted, kMass, com);
     const double lp = MinimumNormalForceLP(contacts, counted, kMass, com);
     INFO("trial " << trial);
@@ -162,22 +174,10 @@ TEST_CASE("grip forces: no distribution gives no forces", "[mechanics][grip]") {
 
 TEST_CASE("grip forces balance gravity inside their cones at the LP's minimum", "[mechanics][grip]") {
   std::mt19937_64 rng(20261222);
-  std::uniform_real_distribution<double> coord(-0.05, 0.05), angle(-M_PI, M_PI), mu(0.0, 0.9);
-  std::uniform_int_distribution<int> count(1, 4);
   int feasible = 0;
   for (int trial = 0; trial < 400; ++trial) {
-    std::vector<Contact> contacts;
-    std::vector<bool> counted;
-    const int n = count(rng);
-    for (int c = 0; c < n; ++c) {
-      const double a = angle(rng);
-      const double m = c % 4 == 3 ? 0.0 : mu(rng);
-      // Unnormalised normals too: the forces are measured along the unit normal.
-      const double len = 0.5 + (c % 3);
-      contacts.push_back(At(coord(rng), coord(rng), len * std::cos(a), len * std::sin(a), m));
-      counted.push_back(c % 2 == 1 || c == n - 1);  // the fingers: some contacts, not all
-    }
-    const Vec2 com(coord(rng), coord(rng));
+    // Unnormalised normals too: the forces are measured along the unit normal.
+    const auto [contacts, counted, com] = RandomCase(rng, /*scaled_normals=*/true);
     const GripForces grip = MinimumNormalForces(contacts, counted, kMass, com);
     const double lp = MinimumNormalForceLP(contacts, counted, kMass, com);
     INFO("trial " << trial);
