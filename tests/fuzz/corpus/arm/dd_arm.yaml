@@ -7,7 +7,8 @@
 # (4096 counts/rev) position sensing, the +/-20 % torque estimate, the serial link,
 # and that the motor axis sat at the tipping pivot (or 5 to 35 mm off it).
 # ESTIMATED, not in the paper: link_a, the joint ranges, speed and acceleration
-# limits. Measure your arm and replace them.
+# limits, the part masses; the IQUART module ids and baud rate are the controllers'
+# usual settings. Measure your arm and replace them.
 name: dd_arm
 link_a: 0.05            # m, ESTIMATE: motor axis to the pin J (finger 1)
 finger1_offset: [0.0, 0.0]  # m, finger 1 from J in the end-effector frame
@@ -26,3 +27,11 @@ motors:
   torque_limit: 0.5          # N m per motor (paper)
   counts_per_revolution: 4096  # 12-bit position sensing (paper)
   torque_error: 0.2          # torque from current readings, +/-20 % (paper)
+modules: {m1: 0, m2: 1}     # IQUART module ids of M1's and M2's controllers (0..63, distinct)
+serial: {baud: 115200}      # bit/s on the FTDI link (the IQ controllers' default)
+# ESTIMATES: laser-cut ABS links and 3D-printed fingers. The end-effector (plate,
+# adapters, fingers, screws) about 30 g with its CoM between the fingers; link a about
+# 10 g with its CoM halfway to the pin. Frame E: origin at finger 1, x towards finger 2;
+# link a's frame: origin at the motor axis, x towards the pin.
+end_effector: {mass: 0.030, com: [0.025, 0.0]}  # kg, m: ESTIMATE
+link_a_mass: {mass: 0.010, com: [0.025, 0.0]}   # kg, m: ESTIMATE
