@@ -112,6 +112,7 @@ target_link_libraries(tippick_planning PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL f
 tippick_module(trajectory
   src/trajectory/trajectory.cc
   src/trajectory/trajectory_file.cc
+  src/trajectory/joint_torque.cc
 )
 target_link_libraries(tippick_trajectory PUBLIC Eigen3::Eigen)
 tippick_module(simulation
@@ -254,6 +255,7 @@ if(TIPPICK_BUILD_TESTS)
     tests/simulation/replay_test.cc
     tests/simulation/monte_carlo_test.cc
     tests/simulation/trajectory_replay_test.cc
+    tests/simulation/arm_physics_test.cc
     tests/golden/replay_golden_test.cc
     tests/hardware/iquart_test.cc
     tests/hardware/serial_port_test.cc
