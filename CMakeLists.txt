@@ -130,6 +130,10 @@ tippick_module(hardware
   src/hardware/event_log.cc
   src/hardware/motor_bus.cc
   src/hardware/arm_driver.cc
+  src/hardware/simulated_motor.cc
+  src/hardware/armsim.cc
+  src/hardware/trajectory_execution.cc
+  src/hardware/execution.cc
 )
 target_link_libraries(tippick_hardware PUBLIC Eigen3::Eigen)
 tippick_module(io
@@ -142,6 +146,7 @@ tippick_module(io
   src/io/svg_render.cc
   src/io/simulation_report.cc
   src/io/output_file.cc
+  src/io/execution_plot.cc
 )
 target_link_libraries(tippick_io PUBLIC Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 target_include_directories(tippick_geometry PRIVATE ${POLYCLIPPING_INCLUDE_DIR})
@@ -195,6 +200,8 @@ if(TIPPICK_BUILD_APPS)
     apps/tippick/render.cc
     apps/tippick/bench.cc
     apps/tippick/simulate.cc
+    apps/tippick/execute.cc
+    apps/tippick/armsim.cc
     apps/tippick/outputs.cc
     apps/tippick/commands.h
   )

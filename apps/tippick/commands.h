@@ -28,6 +28,7 @@ enum ExitCode : int {
   kExitUsage = 64,
   kExitDataErr = 65,
   kExitNoInput = 66,
+  kExitUnavailable = 69,  ///< a device does not respond (execute)
   kExitInternal = 70,
   kExitIoErr = 74,  ///< writing stdout failed
   // A SIGINT or SIGTERM ends the process with 128 + the signal: 130, 143 (main.cc).
@@ -62,6 +63,12 @@ void RegisterBench(CLI::App& app, int& exit_code);
 /// `tippick simulate PLAN.json [--trials N] [--noise SPEC] [--seed S] [--json]`, or
 /// `tippick simulate --suite SUITE.yaml -o DIR`.
 void RegisterSimulate(CLI::App& app, int& exit_code);
+
+/// `tippick execute PLAN --port DEV --arm ARM --mode trajectory [--log F] [--plot F] [--dry-run]`.
+void RegisterExecute(CLI::App& app, int& exit_code);
+
+/// `tippick armsim --plan PLAN [--arm ARM] [--fault SPEC] [--report F]`: the simulated arm on a pty.
+void RegisterArmSim(CLI::App& app, int& exit_code);
 
 /// A file named on the command line: (what names it, e.g. "-o" or "PLAN", its path).
 using NamedPath = std::pair<std::string, std::string>;

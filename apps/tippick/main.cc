@@ -13,6 +13,7 @@
 
 #include "commands.h"
 #include "tippick/errors.h"
+#include "tippick/hardware/device_error.h"
 #include "tippick/io/output_file.h"
 
 namespace {
@@ -82,6 +83,8 @@ static int Run(int argc, char** argv) {
   RegisterTrajectory(app, exit_code);
   RegisterBench(app, exit_code);
   RegisterSimulate(app, exit_code);
+  RegisterExecute(app, exit_code);
+  RegisterArmSim(app, exit_code);
   try {
     app.parse(argc, argv);
     return exit_code;
@@ -97,6 +100,9 @@ static int Run(int argc, char** argv) {
   } catch (const tippick::InputError& e) {
     std::cerr << "tippick: error: " << e.what() << '\n';
     return e.kind() == tippick::InputErrorKind::kUnreadable ? kExitNoInput : kExitDataErr;
+  } catch (const tippick::DeviceError& e) {
+    std::cerr << "tippick: error: " << e.what() << '\n';
+    return e.kind() == tippick::DeviceErrorKind::kNotResponding ? kExitUnavailable : kExitIoErr;
   } catch (const std::bad_alloc&) {
     std::cerr << "tippick: error: out of memory\n";
     return kExitInternal;

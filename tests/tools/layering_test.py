@@ -19,8 +19,8 @@ MODULES = {
     "trajectory": ({"geometry", "mechanics", "kinematics", "planning"}, {"Eigen"}),
     "simulation": ({"geometry", "mechanics", "kinematics", "planning", "trajectory"},
                    {"Eigen", "mujoco", "nlohmann"}),
-    "hardware": ({"geometry", "kinematics", "simulation"}, {"Eigen"}),
-    "io": ({"geometry", "mechanics", "kinematics", "planning", "trajectory", "simulation"},
+    "hardware": ({"geometry", "mechanics", "kinematics", "planning", "trajectory", "simulation"}, {"Eigen"}),
+    "io": ({"geometry", "mechanics", "kinematics", "planning", "trajectory", "simulation", "hardware"},
            {"Eigen", "yaml-cpp", "nlohmann"}),
 }
 # Headers of the C and C++ standard libraries (and POSIX) have no folder or a known one.
