@@ -112,6 +112,7 @@ target_link_libraries(tippick_planning PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL f
 tippick_module(trajectory
   src/trajectory/trajectory.cc
   src/trajectory/trajectory_file.cc
+  src/trajectory/robot_frame.cc
 )
 target_link_libraries(tippick_trajectory PUBLIC Eigen3::Eigen)
 tippick_module(simulation
@@ -127,6 +128,7 @@ tippick_module(io
   src/io/object_file.cc
   src/io/plan_file.cc
   src/io/arm_file.cc
+  src/io/cell_file.cc
   src/io/scene_file.cc
   src/io/bench_suite_file.cc
   src/io/svg_render.cc
@@ -228,8 +230,10 @@ if(TIPPICK_BUILD_TESTS)
     tests/mechanics/antipodal_test.cc
     tests/kinematics/dd_arm_test.cc
     tests/trajectory/trajectory_test.cc
+    tests/trajectory/robot_frame_test.cc
     tests/io/object_file_test.cc
     tests/io/plan_file_test.cc
+    tests/io/cell_file_test.cc
     tests/planning/analytic_planner_test.cc
     tests/planning/verify_test.cc
     tests/planning/robustness_test.cc

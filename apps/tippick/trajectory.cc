@@ -12,10 +12,12 @@
 #include "commands.h"
 #include "tippick/errors.h"
 #include "tippick/io/arm_file.h"
+#include "tippick/io/cell_file.h"
 #include "tippick/io/output_file.h"
 #include "tippick/io/input_limits.h"
 #include "tippick/io/plan_file.h"
 #include "tippick/planning/printable.h"
+#include "tippick/trajectory/robot_frame.h"
 
 namespace tippick::cli {
 namespace {
@@ -23,6 +25,7 @@ namespace {
 struct TrajectoryOptions {
   std::string plan_path;
   std::optional<std::string> arm_path;
+  std::optional<std::string> cell_path;  // tool poses in a robot's base frame (docs/cell-format.md)
   std::string output;
   bool unverified = false;  // time a plan that fails the waypoint rules (ReadPlanForReplay)
   double rate_hz = 100.0;
@@ -57,10 +60,14 @@ int RunTrajectory(const TrajectoryOptions& o) {
   CheckLimit(o.limits.max_angular_speed, lim::kMinAngularSpeed, "--max-angular-speed", "rad/s");
   CheckLimit(o.limits.max_angular_acceleration, lim::kMinAngularAcceleration, "--max-angular-accel", "rad/s^2");
   RequireFileName(o.arm_path, "--arm");
-  RefuseOutputOverInput({{"-o", o.output}}, {{"PLAN", o.plan_path}, {"--arm", o.arm_path.value_or("")}});
+  RequireFileName(o.cell_path, "--cell");
+  RefuseOutputOverInput({{"-o", o.output}}, {{"PLAN", o.plan_path}, {"--arm", o.arm_path.value_or("")},
+                                              {"--cell", o.cell_path.value_or("")}});
   const Plan plan = ReadPlanForReplay(o.plan_path, o.unverified, std::cout);
   std::optional<DdArm> arm;
   if (o.arm_path) arm = ReadArmFile(*o.arm_path);
+  std::optional<RobotCell> cell;
+  if (o.cell_path) cell = ReadCellFile(*o.cell_path);
 
   PlanTrajectory timed;
   try {
@@ -73,7 +80,13 @@ int RunTrajectory(const TrajectoryOptions& o) {
     std::cout << o.plan_path << ": no trajectory: " << PrintableText(timed.reason) << '\n';
     return kExitNo;
   }
-  WriteFileAtomically(o.output, [&](std::ostream& out) { WriteTrajectoryCsv(timed, o.rate_hz, out); });
+  WriteFileAtomically(o.output, [&](std::ostream& out) {
+    if (cell) {
+      WriteRobotFrameCsv(timed, *cell, o.rate_hz, out);
+    } else {
+      WriteTrajectoryCsv(timed, o.rate_hz, out);
+    }
+  });
 
   const std::size_t samples = SampleTimes(timed.trajectory.duration(), o.rate_hz).size();
   std::cout << o.plan_path << ": " << samples << " samples over "
@@ -84,6 +97,8 @@ int RunTrajectory(const TrajectoryOptions& o) {
               << Fixed(timed.arm.p_WB.x(), 4) << ", " << Fixed(timed.arm.p_WB.y(), 4)
               << "] m; peak joint speeds " << Fixed(speed[0], 3) << ", " << Fixed(speed[1], 3)
               << " rad/s)";
+  } else if (cell) {
+    std::cout << "tool poses in the base frame of cell " << PrintableText(cell->name);
   } else {
     std::cout << "end-effector space";
   }
@@ -109,6 +124,10 @@ void RegisterTrajectory(CLI::App& app, int& exit_code) {
   c->add_option("PLAN", o->plan_path, "plan file (JSON)")->required();
   CLI::Option* arm =
       c->add_option("--arm", o->arm_path, "arm file (YAML), e.g. data/arms/dd_arm.yaml");
+  c->add_option("--cell", o->cell_path,
+                 "cell file (YAML), e.g. data/cells/sawyer_table.yaml: write the tool's poses in the robot's "
+                 "base frame instead (docs/cell-format.md)")
+      ->excludes(arm);
   c->add_option("-o,--output", o->output, "trajectory file to write (CSV)")->required();
   c->add_flag("--unverified", o->unverified,
               "time a plan that tippick verify rejects by its waypoint rules (1-5, start, end), and say so; "

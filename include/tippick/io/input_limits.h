@@ -53,6 +53,18 @@ inline constexpr double kMaxJointSpeed = 1e4;
 inline constexpr double kMinJointAcceleration = 1e-3;
 inline constexpr double kMaxJointAcceleration = 1e6;
 
+// --- cell files ------------------------------------------------------------------
+
+/// m: |x|, |y|, |z| of a cell's plane origin and tool offset. A robot's workspace spans
+/// a metre or two (a Sawyer reaches 1.26 m); the scene's bound keeps the same spacing
+/// of doubles far below the plan's tolerances.
+inline constexpr double kMaxCellCoordinate = kMaxSceneCoordinate;
+
+/// A cell frame's axes are each of length 1, and each pair's dot product 0, within
+/// this. Seven decimals typed (0.7071068) are within 1e-7; three (0.707) are 3e-4 off
+/// and refused: a 3e-4 rad tilt puts the tool 0.3 mm off at 1 m from the base.
+inline constexpr double kCellAxisTolerance = 1e-6;
+
 // --- the command line ------------------------------------------------------------
 
 /// s: `plan --time`, in (0, kMaxPlanTime]. Eleven days; beyond about 9.2e9 s the
