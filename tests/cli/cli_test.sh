@@ -437,12 +437,54 @@ sed "s|rest_edge: 9999|scene: $tmp/overlap.yaml|" "$tmp/edge.yaml" >"$tmp/blocke
 expect 65 "blocked.yaml,cases[1],icy,overlap.yaml,obstacles,overlaps" -- bench "$tmp/blocked.yaml" -o "$tmp/bench_blocked"
 [ ! -e "$tmp/bench_blocked" ] || { echo "FAIL: bench wrote before finding the blocked start"; failures=$((failures + 1)); }
 
+# trajectory --cell: the tool's poses in a robot's base frame (docs/cell-format.md), for
+# a bundled plan: one row per sample of the end-effector CSV, the same times, unit
+# quaternions; --cell with --arm, an empty or missing cell, -o over the cell are refused.
+CELL_PLAN=tests/data/plans/beverage_container_masking_tape_pick_lift.json
+SAWYER=data/cells/sawyer_table.yaml
+expect 0 "" -- trajectory "$CELL_PLAN" -o "$tmp/cell_ee.csv"
+expect 0 "" -- trajectory "$CELL_PLAN" --cell "$SAWYER" -o "$tmp/cell.csv"
+grep -q "samples over 11.220 s at 100.0 Hz, tool poses in the base frame of cell sawyer_table; the plan's times, none stretched" "$tmp/out" \
+  || fail "trajectory --cell summary line: $(cat "$tmp/out")"
+python3 - "$tmp/cell.csv" "$tmp/cell_ee.csv" <<'PY' || fail "trajectory --cell CSV"
+import csv, math, sys
+tool = list(csv.DictReader(open(sys.argv[1])))
+ee = list(csv.DictReader(open(sys.argv[2])))
+assert list(tool[0]) == ["time_s", "x_m", "y_m", "z_m", "qw", "qx", "qy", "qz", "plan_time_s"], list(tool[0])
+assert len(tool) == len(ee) == 1123, (len(tool), len(ee))
+for t, e in zip(tool, ee):
+    assert t["time_s"] == e["time_s"] and t["plan_time_s"] == e["plan_time_s"]
+    q = [float(t[k]) for k in ("qw", "qx", "qy", "qz")]
+    assert abs(math.sqrt(sum(c * c for c in q)) - 1) < 2e-9, q
+    # The plane is 0.65 m in front of the base; the tool centre point, the fingers'
+    # midpoint, is on it: the plan's x is the base's -y, its y the base's z - (-0.12).
+    mid_x = (float(e["finger1_x_m"]) + float(e["finger2_x_m"])) / 2
+    mid_y = (float(e["finger1_y_m"]) + float(e["finger2_y_m"])) / 2
+    assert abs(float(t["x_m"]) - 0.65) < 1e-9 and abs(float(t["y_m"]) + mid_x) < 2e-9 and abs(float(t["z_m"]) + 0.12 - mid_y) < 2e-9, (t, e)
+assert float(tool[0]["qw"]) >= 0
+PY
+expect 64 "--arm,--cell" -- trajectory "$CELL_PLAN" --cell "$SAWYER" --arm data/arms/dd_arm.yaml -o "$tmp/cell_arm.csv"
+expect 64 "--cell,file name" -- trajectory "$CELL_PLAN" --cell '' -o "$tmp/cell_empty.csv"
+expect 66 "no/such/cell.yaml,no such file" -- trajectory "$CELL_PLAN" --cell no/such/cell.yaml -o "$tmp/cell_missing.csv"
+[ ! -e "$tmp/cell_arm.csv" ] && [ ! -e "$tmp/cell_empty.csv" ] && [ ! -e "$tmp/cell_missing.csv" ] \
+  || fail "a refused trajectory --cell wrote its output"
+cp "$SAWYER" "$tmp/cell_copy.yaml"
+expect 64 "cell_copy.yaml,input --cell" -- trajectory "$CELL_PLAN" --cell "$tmp/cell_copy.yaml" -o "$tmp/cell_copy.yaml"
+cmp -s "$SAWYER" "$tmp/cell_copy.yaml" || fail "trajectory -o CELL changed the cell file"
+expect 65 "cell.csv,finger1_x_m" -- simulate "$CELL_PLAN" --trajectory "$tmp/cell.csv" --noise none
+
 # Bad inputs: tests/cli/bad_inputs.txt lists FILE CODE KEYWORD per line.
 while read -r file code keyword; do
   # keywords may contain spaces: everything after the exit code
 
-  case "$file" in ''|'#'*) continue ;; esac
-  expect "$code" "$keyword" -- inspect "$file" --delta 0.06
+  case "$file" in
+    ''|'#'*) continue ;;
+    */cell_*)
+      expect "$code" "$keyword" -- trajectory "$CELL_PLAN" --cell "$file" -o "$tmp/bad_cell.csv"
+      [ ! -e "$tmp/bad_cell.csv" ] || fail "trajectory --cell $file wrote its output"
+      ;;
+    *) expect "$code" "$keyword" -- inspect "$file" --delta 0.06 ;;
+  esac
 done < tests/cli/bad_inputs.txt
 
 if [ "$failures" -gt 0 ]; then echo "$failures CLI check(s) failed"; exit 1; fi
