@@ -28,7 +28,7 @@ std::string Number(double value) {
   return text.str();
 }
 
-// [x, y, z], each finite and at most `bound` in magnitude.
+// [x, y, z], each finite and at most `bound` (m) in magnitude.
 Eigen::Vector3d Triple(const CellField& field, double bound, const char* what) {
   if (!field.node().IsSequence() || field.node().size() != 3)
     field.Fail(std::string("expected ") + what);
@@ -37,7 +37,7 @@ Eigen::Vector3d Triple(const CellField& field, double bound, const char* what) {
     const CellField item = field.Item(i);
     v[i] = item.Number();
     if (!(std::abs(v[i]) <= bound))
-      item.Fail("must be from " + Number(-bound) + " to " + Number(bound) + ", got " +
+      item.Fail("must be from " + Number(-bound) + " to " + Number(bound) + " m, got " +
                 item.node().Scalar());
   }
   return v;

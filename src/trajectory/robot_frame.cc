@@ -53,7 +53,8 @@ ToolPose ToolPoseInBase(const RobotCell& cell, const EndEffectorPose& pose, doub
   const Eigen::Vector3d p_WT = p_WE + R_WE * (p_EA + cell.p_AT_E);
   ToolPose out;
   out.p_BT = cell.X_BW * p_WT;
-  out.q_BT = Eigen::Quaterniond(cell.X_BW.linear()) * Eigen::Quaterniond(R_WE) * cell.q_ET;
+  out.q_BT =
+      (Eigen::Quaterniond(cell.X_BW.linear()) * Eigen::Quaterniond(R_WE) * cell.q_ET).normalized();
   return out;
 }
 
