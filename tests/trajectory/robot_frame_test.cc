@@ -94,6 +94,14 @@ TEST_CASE(
         "0.000000,0.657679492,2.233301270,3.050000000,0.353553391,0.353553391,0.612372436,0."
         "612372436,0.000000\n");
 
+  // phi a whole turn on is the same pose; its product q_z(phi + 2 pi) = -q_z(phi) is
+  // negated back, so that qw >= 0 at the first sample.
+  const ToolPose turned = ToolPoseInBase(cell, EndEffectorPose{Vec2(0.2, 0.3), kPi / 6 + 2 * kPi}, 0.1);
+  CHECK(turned.q_BT.coeffs().isApprox(-tool.q_BT.coeffs(), 1e-12));
+  std::ostringstream turned_csv;
+  WriteRobotFrameCsv(StandingAt(Eigen::Vector3d(0.2, 0.3, kPi / 6 + 2 * kPi), 0.1), cell, 100.0, turned_csv);
+  CHECK(turned_csv.str() == csv.str());
+
   // With finger 1 as the anchor the midpoint's (0.05 c, 0.05 s) = (0.043301270, 0.025)
   // in W, i.e. (-0.025, 0.043301270) in B, drops out.
   cell.anchor = ToolAnchor::kFinger1;

@@ -49,8 +49,8 @@ std::vector<std::string> RobotFrameColumns();
 /// Streams the tool poses of an end-effector trajectory (TimePlan without an arm) at
 /// SampleTimes(duration, rate_hz) to `out`: header, then one row per sample; times
 /// as %.6f, every other value as %.9f (no exponents, no "-0"). The quaternions' sign
-/// makes qw >= 0 at the first sample (when qw is 0 there, the first non-zero of qx, qy,
-/// qz > 0) and then keeps each sample's dot product with the one before >= 0, so the
+/// makes qw >= 0 at the first sample (when |qw| <= 1e-12 there, the first larger of
+/// qx, qy, qz > 0) and then keeps each sample's dot product with the one before >= 0, so the
 /// sequence is continuous. Stops at the first row after `out` fails. Throws
 /// std::invalid_argument when `timed` is not ok or is in joint space. The file is io's
 /// (WriteFileAtomically).
