@@ -113,6 +113,7 @@ tippick_module(trajectory
   src/trajectory/trajectory.cc
   src/trajectory/trajectory_file.cc
   src/trajectory/joint_torque.cc
+  src/trajectory/robot_frame.cc
 )
 target_link_libraries(tippick_trajectory PUBLIC Eigen3::Eigen)
 tippick_module(simulation
@@ -141,6 +142,7 @@ tippick_module(io
   src/io/object_file.cc
   src/io/plan_file.cc
   src/io/arm_file.cc
+  src/io/cell_file.cc
   src/io/scene_file.cc
   src/io/bench_suite_file.cc
   src/io/svg_render.cc
@@ -177,7 +179,7 @@ foreach(module ${TIPPICK_MODULES})
 endforeach()
 
 if(TIPPICK_FUZZ)
-  foreach(harness fuzz_mesh fuzz_object fuzz_plan fuzz_scene fuzz_arm fuzz_suite)
+  foreach(harness fuzz_mesh fuzz_object fuzz_plan fuzz_scene fuzz_arm fuzz_cell fuzz_suite)
     add_executable(${harness} tests/fuzz/${harness}.cc)
     target_link_libraries(${harness} PRIVATE tippick)
     target_compile_definitions(${harness} PRIVATE
@@ -245,8 +247,10 @@ if(TIPPICK_BUILD_TESTS)
     tests/mechanics/antipodal_test.cc
     tests/kinematics/dd_arm_test.cc
     tests/trajectory/trajectory_test.cc
+    tests/trajectory/robot_frame_test.cc
     tests/io/object_file_test.cc
     tests/io/plan_file_test.cc
+    tests/io/cell_file_test.cc
     tests/planning/analytic_planner_test.cc
     tests/planning/verify_test.cc
     tests/planning/robustness_test.cc
