@@ -252,6 +252,7 @@ void PhysicsScene::SetObjectForce(const Vec2& p_B, const Vec2& f_W) {
 void PhysicsScene::SetFingerForce(int i, const Vec2& f_W) {
   Impl& s = *impl_;
   if (i < 0 || i >= s.nfingers) throw std::out_of_range("simulation: no finger " + std::to_string(i));
+  if (!std::isfinite(f_W.x()) || !std::isfinite(f_W.y())) throw std::invalid_argument("simulation: finger forces must be finite");
   s.finger_force[i] = f_W;
 }
 

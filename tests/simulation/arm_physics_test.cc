@@ -94,12 +94,20 @@ TEST_CASE("The arm's fingers in MuJoCo are where DdArmForward puts them, at ever
   }
 }
 
-TEST_CASE("The arm refuses finger targets and free fingers, and a scene without one has no motors", "[arm-physics]") {
+TEST_CASE("The arm refuses finger targets, free fingers, bad masses, limits and torques; a scene without one has no motors", "[arm-physics]") {
   PhysicsScene scene(ArmScene(OffsetArm(Vec2(0.5, 0.5))), SimulationSettings{});
   CHECK_THROWS_AS(scene.SetFingerTarget(0, Vec2::Zero()), std::logic_error);
   SceneSpec both = ArmScene(OffsetArm(Vec2(0.5, 0.5)));
   both.fingers = {Vec2(0, 0.1)};
   CHECK_THROWS_AS(PhysicsScene(both, SimulationSettings{}), InputError);
+  ArmSpec massless = OffsetArm(Vec2(0.5, 0.5));
+  massless.link_mass = 0;
+  CHECK_THROWS_AS(PhysicsScene(ArmScene(massless), SimulationSettings{}), InputError);
+  ArmSpec unlimited = OffsetArm(Vec2(0.5, 0.5));
+  unlimited.arm.motors.torque_limit = INFINITY;
+  CHECK_THROWS_AS(PhysicsScene(ArmScene(unlimited), SimulationSettings{}), InputError);
+  CHECK_THROWS_AS(scene.SetMotorTorques(Vec2(NAN, 0)), std::invalid_argument);
+  CHECK_THROWS_AS(scene.SetFingerForce(1, Vec2(0, INFINITY)), std::invalid_argument);
   SceneSpec no_arm;
   no_arm.object = FarBox();
   PhysicsScene plain(no_arm, SimulationSettings{});

@@ -153,13 +153,14 @@ class PhysicsScene {
   /// A constant world force applied at body point p_B of the object from now on.
   void SetObjectForce(const Vec2& p_B, const Vec2& f_W);
   /// A constant world force f_W (N) applied at finger i's centre from now on (on the
-  /// end-effector in a scene with an arm).
+  /// end-effector in a scene with an arm). Throws std::invalid_argument unless finite.
   void SetFingerForce(int i, const Vec2& f_W);
 
   /// The arm (SceneSpec::arm). The calls below throw std::logic_error without one.
   bool has_arm() const;
   /// Torques the motors M1, M2 are asked for from now on, N m (each saturates at the
   /// torque limit); M2's acts on phi, so the joints get (tau1 + tau2, tau2) on (theta1, psi).
+  /// Throws std::invalid_argument unless finite.
   void SetMotorTorques(const Vec2& tau);
   /// (theta1, theta2 = phi - phi_offset), rad, continuous (no wrap) from q0.
   Vec2 MotorAngles() const;
