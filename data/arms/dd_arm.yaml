@@ -35,3 +35,9 @@ serial: {baud: 115200}      # bit/s on the FTDI link (the IQ controllers' defaul
 # link a's frame: origin at the motor axis, x towards the pin.
 end_effector: {mass: 0.030, com: [0.025, 0.0]}  # kg, m: ESTIMATE
 link_a_mass: {mass: 0.010, com: [0.025, 0.0]}   # kg, m: ESTIMATE
+angle_control:
+  # ESTIMATES, gains the host sets on both angle controllers (in torque units): 20 N m/rad
+  # holds a 0.1 N m load within 5 mrad; the controllers coast after 0.25 s without a message.
+  kp: 20.0
+  kd: 0.1
+  timeout: 0.25

@@ -59,6 +59,9 @@ DriverLimits DriverLimitsFor(const DdArm& arm) {
   limits.torque_limit = arm.motors.torque_limit;
   limits.theta1 = arm.theta1;
   limits.theta2 = arm.theta2;
+  limits.kp = arm.motors.angle_kp;
+  limits.kd = arm.motors.angle_kd;
+  limits.controller_timeout_s = arm.motors.controller_timeout;
   return limits;
 }
 

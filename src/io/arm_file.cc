@@ -119,7 +119,7 @@ DdArm ParseArm(const std::string& text, const std::string& name) {
   const ArmField top(name, root, "");
   if (!root.IsMap()) top.Fail("an arm file must be a mapping (link_a, base, joints, ...)");
   top.OnlyKeys({"name", "link_a", "finger1_offset", "phi_offset", "base", "reach_tolerance",
-                "joints", "motors", "end_effector", "link_a_mass", "modules", "serial"});
+                "joints", "motors", "end_effector", "link_a_mass", "modules", "serial", "angle_control"});
 
   DdArm arm;
   arm.name = top.Has("name") ? top.Child("name").Text() : fs::path(name).stem().string();
@@ -150,6 +150,16 @@ DdArm ParseArm(const std::string& text, const std::string& name) {
     const ArmField serial = top.Child("serial");
     serial.OnlyKeys({"baud"});
     arm.motors.baud = WholeNumber(serial.Required("baud"), lim::kMinBaud, lim::kMaxBaud, "baud rate");
+  }
+  if (top.Has("angle_control")) {
+    const ArmField control = top.Child("angle_control");
+    control.OnlyKeys({"kp", "kd", "timeout"});
+    if (control.Has("kp")) arm.motors.angle_kp = InRange(control.Child("kp"), lim::kMinAngleKp, lim::kMaxAngleKp, "N m/rad");
+    if (control.Has("kd")) arm.motors.angle_kd = InRange(control.Child("kd"), 0.0, lim::kMaxAngleKd, "N m s/rad");
+    if (control.Has("timeout")) {
+      arm.motors.controller_timeout =
+          InRange(control.Child("timeout"), lim::kMinControllerTimeout, lim::kMaxControllerTimeout, "s");
+    }
   }
   if (top.Has("end_effector")) arm.end_effector = ReadPartMass(top.Child("end_effector"));
   if (top.Has("link_a_mass")) arm.link_a_mass = ReadPartMass(top.Child("link_a_mass"));

@@ -51,6 +51,18 @@ inline constexpr int kMaxModuleId = 63;
 inline constexpr double kMinBaud = 300.0;
 inline constexpr double kMaxBaud = 3'000'000.0;
 
+/// The angle controllers' gains the host sets (arm file `angle_control`). N m/rad: a
+/// stiffness below 0.01 cannot hold the arm's own weight within a turn, one above 1000
+/// makes the 0.5 N m torque window narrower than the 12-bit encoder's count (1.5 mrad).
+inline constexpr double kMinAngleKp = 0.01;
+inline constexpr double kMaxAngleKp = 1000.0;
+/// N m s/rad: damping above 100 would take the whole torque limit at 5 mrad/s.
+inline constexpr double kMaxAngleKd = 100.0;
+/// s: the controllers' own timeout. Below 10 ms a 115200-baud line cannot keep it alive
+/// (a command cycle is ~5 ms); above 10 s a host that dies leaves the arm pushing that long.
+inline constexpr double kMinControllerTimeout = 0.01;
+inline constexpr double kMaxControllerTimeout = 10.0;
+
 /// rad: |min| and |max| of a joint: two turns either way. A joint beyond that winds
 /// its cables; and the planners sample the whole range, so a range of 1e300 rad
 /// leaves no sample near the useful angles.

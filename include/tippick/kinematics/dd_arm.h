@@ -37,6 +37,9 @@ struct DdArmMotors {
   int m1_module = 0;                 ///< IQUART module id of M1's controller, 0..63
   int m2_module = 1;                 ///< IQUART module id of M2's controller, 0..63, not M1's
   int baud = 115200;                 ///< serial link's baud rate, bit/s
+  double angle_kp = 20.0;            ///< N m/rad: the angle controllers' stiffness the host sets (ESTIMATE)
+  double angle_kd = 0.1;             ///< N m s/rad: their damping (ESTIMATE)
+  double controller_timeout = 0.25;  ///< s: with no message for this long a controller coasts
 };
 
 /// Mass of one moving part of the arm; zero (the default) leaves the part out of the torques.
