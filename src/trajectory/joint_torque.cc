@@ -84,8 +84,8 @@ std::optional<TorqueExcess> FindTorqueExcess(const Plan& plan, const DdArm& arm,
   };
   out->reason = WaypointLabel(plan, out->waypoint) + ": " + needs(out->waypoint, out->motor) + ", over the arm's " +
                 FixedText("%.3g", limit) + " N m limit; " + std::to_string(out->count) + " of " +
-                std::to_string(tau.size()) + " waypoints are over it, the most at " +
-                WaypointLabel(plan, worst_waypoint) + " (" + needs(worst_waypoint, worst_motor) + ")";
+                std::to_string(tau.size()) + " waypoints are over it, the worst " +
+                WaypointLabel(plan, worst_waypoint) + ", where " + needs(worst_waypoint, worst_motor);
   return out;
 }
 

@@ -49,7 +49,8 @@ struct TorqueExcess {
   int motor = 0;        ///< 0: M1, 1: M2 (the one further over, if both are)
   double torque = 0.0;  ///< N m, signed
   int count = 0;        ///< waypoints over the limit
-  std::string reason;   ///< "waypoint 41 (step 3, tip): M2 needs 0.62 N m, over the arm's 0.5 N m limit; ..."
+  std::string reason;   ///< "waypoint 41 (step 3, tip): M2 needs 0.62 N m, over the arm's 0.5 N m limit;
+                        ///< 3 of 90 waypoints are over it, the worst waypoint 43 (step 3, tip), where M2 needs 0.7 N m"
 };
 
 /// The first waypoint whose |tau| exceeds arm.motors.torque_limit, or nullopt.
