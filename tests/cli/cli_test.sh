@@ -129,6 +129,9 @@ expect 65 "link_a" -- plan "$CYL" --delta 0.0505 --planner ompl:RRT --arm "$tmp/
 # trajectory (no file written: a slower timing cannot lower a static load).
 head -1 "$tmp/arm_plan.csv" | grep -q ',theta2_rad_s,tau1_nm,tau2_nm,plan_time_s,step_index,step_kind$' \
   || { echo "FAIL: trajectory --arm CSV lacks the torque and step columns"; failures=$((failures + 1)); }
+expect 0 "" -- plan "$CYL" --delta 0.0505 --planner ompl:RRT --arm data/arms/dd_arm.yaml --json
+python3 -c 'import json,sys; t=json.load(open(sys.argv[1]))["peak_torque_nm"]; assert len(t) == 2 and 0 < max(t) < 0.5' "$tmp/out" \
+  || { echo "FAIL: plan --arm --json lacks peak_torque_nm within the limit"; failures=$((failures + 1)); }
 sed 's/torque_limit: 0.5 /torque_limit: 0.02 /' data/arms/dd_arm.yaml >"$tmp/weak_arm.yaml"
 expect 1 "" -- plan "$CYL" --delta 0.0505 --planner ompl:RRT --arm "$tmp/weak_arm.yaml" -o "$tmp/weak_plan.json"
 grep -q "infeasible: the arm's motors cannot hold the plan: waypoint [0-9]* (step [0-9]*, [a-z]*): M[12] needs [0-9.]* N m, over the arm's 0.02 N m limit" "$tmp/out" \
