@@ -140,9 +140,11 @@ void ArmDriver::CheckLine() {
 
 // Reads replies until the pending request is answered in full (fresh state), until
 // cycle_end (state left as it was, not fresh), or fails on silence or a broken line.
+// The link is read at least once first: a caller that paused past the deadline gets
+// the replies that came meanwhile before anything counts as silence.
 void ArmDriver::Await(double cycle_end) {
   const double give_up = *pending_since_ + limits_.reply_timeout_s;
-  for (;;) {
+  for (bool read = false;; read = true) {
     if (Complete()) {
       pending_since_.reset();
       TakeState();
@@ -151,16 +153,17 @@ void ArmDriver::Await(double cycle_end) {
     }
     CheckLine();
     const double now = clock_();
-    if (now >= give_up) {
+    if (read && now >= give_up) {
       Fail(DeviceError(DeviceErrorKind::kNotResponding, bus_.link().Name(), Silent()));
     }
-    if (now >= cycle_end) {
+    if (read && now >= cycle_end) {
       state_.fresh = false;
       return;
     }
-    const double wait_ms = std::ceil((std::min(cycle_end, give_up) - now) * 1e3);
+    const double left_ms = std::ceil((std::min(cycle_end, give_up) - now) * 1e3);
     try {
-      bus_.Poll(std::chrono::milliseconds(static_cast<long>(std::max(1.0, wait_ms))));
+      bus_.Poll(std::chrono::milliseconds(left_ms > 0.0 ? static_cast<long>(std::max(1.0, left_ms))
+                                                        : 0L));
     } catch (const DeviceError& error) {
       Fail(error);
     }

@@ -68,7 +68,8 @@ TEST_CASE("arm driver: the set point clamp in closed form", "[hardware]") {
   CHECK(ClampSetpoint(2.0, 1.0, 0.0, j, 2.0, 0.05, 0.5).clamped);
 }
 
-TEST_CASE("arm driver: the clamp is the nearest safe set point, by enumeration", "[hardware]") {
+TEST_CASE("arm driver: the clamp is the nearest safe set point found by enumeration",
+          "[hardware]") {
   std::mt19937 rng(500);
   std::uniform_real_distribution<double> angle(-4.0, 4.0), speed(-15.0, 15.0), gain(0.1, 5.0),
       damping(0.0, 0.2);
@@ -92,8 +93,9 @@ TEST_CASE("arm driver: the clamp is the nearest safe set point, by enumeration",
   CHECK(nonempty > 2000);
 }
 
-TEST_CASE("arm driver: Start sets gains, Ki = 0 and the controllers' timeout, then reads the arm",
-          "[hardware]") {
+TEST_CASE(
+    "arm driver: Start sets the gains with Ki = 0 and the controllers' timeout then reads the arm",
+    "[hardware]") {
   fake::FakeArm arm;
   arm.motors[0].q = 0.3;
   arm.motors[1].q = -1.2;
@@ -112,7 +114,8 @@ TEST_CASE("arm driver: Start sets gains, Ki = 0 and the controllers' timeout, th
 }
 
 TEST_CASE(
-    "arm driver: a far set point reaches the joint limits, never asking more than the torque limit",
+    "arm driver: a far set point reaches the joint limits and never asks for more than the torque "
+    "limit",
     "[hardware]") {
   fake::FakeArm arm;
   const DriverLimits limits = TestLimits();
@@ -165,7 +168,8 @@ TEST_CASE("arm driver: commanding every controller_timeout / 2 keeps the motors 
 }
 
 TEST_CASE(
-    "arm driver: silence is found reply_timeout after the first unanswered request, and coasts",
+    "arm driver: silence is found reply_timeout after the first unanswered request and coasts the "
+    "motors",
     "[hardware]") {
   fake::FakeArm arm;
   const DriverLimits limits = TestLimits();
@@ -200,7 +204,22 @@ TEST_CASE(
   CHECK(arm.motors[0].set_points == set_points);
 }
 
-TEST_CASE("arm driver: Start fails after reply_timeout when a module is silent, naming it",
+TEST_CASE(
+    "arm driver: a caller pausing past reply_timeout on a sound line is not taken for silence",
+    "[hardware]") {
+  fake::FakeArm arm;
+  ArmDriver driver(arm, TestLimits(), {}, FakeClock(arm));
+  driver.Start();
+  arm.answering = {{false, false}};  // one request goes unanswered...
+  CHECK(!driver.Command(Vec2(0.1, 0.1)).fresh);
+  arm.answering = {{true, true}};
+  arm.Advance(1.0);  // ...and the caller sleeps twice reply_timeout_s
+  const ArmState state = driver.Command(Vec2(0.1, 0.1));
+  CHECK(state.fresh);
+  CHECK(arm.motors[0].coasts == 0);
+}
+
+TEST_CASE("arm driver: Start fails after reply_timeout when a module is silent and names it",
           "[hardware]") {
   fake::FakeArm arm;
   arm.answering = {{true, false}};
@@ -220,7 +239,7 @@ TEST_CASE("arm driver: Start fails after reply_timeout when a module is silent, 
   CHECK_THROWS_AS(driver.Command(Vec2::Zero()), DeviceError);
 }
 
-TEST_CASE("arm driver: noise between replies is survived, a garbling line stops the arm",
+TEST_CASE("arm driver: noise between replies is survived while a garbling line stops the arm",
           "[hardware]") {
   fake::FakeArm arm;
   const DriverLimits limits = TestLimits();
@@ -258,7 +277,7 @@ TEST_CASE("arm driver: noise between replies is survived, a garbling line stops 
   for (const fake::Motor& m : arm.motors) CHECK(m.coasting);
 }
 
-TEST_CASE("arm driver: limits come from the arm file; bad limits and module ids are refused",
+TEST_CASE("arm driver: limits come from the arm file and bad limits or module ids are refused",
           "[hardware]") {
   const DdArm arm = ReadArmFile(std::string(TIPPICK_SOURCE_DATA_DIR) + "/arms/dd_arm.yaml");
   const DriverLimits limits = DriverLimitsFor(arm);

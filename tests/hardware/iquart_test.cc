@@ -58,7 +58,7 @@ TEST_CASE("iquart: set ctrl_angle = 1.0 on module 0 is the protocol's worked exa
   CHECK(iq::ReadFloat(*m) == 1.0f);
 }
 
-TEST_CASE("iquart: the CRC is CCITT-FALSE, check value 0x29B1, equal to a bitwise CRC",
+TEST_CASE("iquart: the CRC is CCITT-FALSE (check value 0x29B1) and equals a bitwise CRC",
           "[hardware]") {
   const std::string check = "123456789";
   const Bytes ascii(check.begin(), check.end());

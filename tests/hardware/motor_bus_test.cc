@@ -27,7 +27,7 @@ std::vector<std::uint8_t> FromHex(const std::string& hex) {
   return bytes;
 }
 
-TEST_CASE("motor bus: replies become each module's latest reading, stamped on arrival",
+TEST_CASE("motor bus: replies become each module's latest reading stamped on arrival",
           "[hardware]") {
   fake::FakeArm arm;
   arm.motors[1].q = 0.625;

@@ -33,7 +33,7 @@ Bytes Pattern(std::size_t size) {
   return bytes;
 }
 
-TEST_CASE("serial port: bytes cross a pseudo-terminal both ways, unaltered", "[hardware]") {
+TEST_CASE("serial port: bytes cross a pseudo-terminal both ways unaltered", "[hardware]") {
   PseudoTerminal pty = OpenPseudoTerminal();
   REQUIRE(pty.master_fd >= 0);
   REQUIRE(pty.slave_path.rfind("/dev/", 0) == 0);
@@ -82,7 +82,7 @@ TEST_CASE("serial port: closing the master is an I/O error for the reader on the
   }
 }
 
-TEST_CASE("serial port: a missing device, a non-terminal and an unknown baud rate are refused",
+TEST_CASE("serial port: a missing device or a non-terminal or an unknown baud rate is refused",
           "[hardware]") {
   try {
     (void)SerialPort::Open("/nonexistent/ttyUSB9");
