@@ -23,7 +23,7 @@
 namespace tippick::cli {
 namespace {
 
-// m: the radius of armsim's fingers (see FromPlan).
+// m: the radius of armsim's fingers (see FingerOffsets).
 constexpr double kArmSimFingerRadius = 0.001;
 
 struct ArmSimCliOptions {
@@ -48,6 +48,30 @@ DdArm LoadArm(const ArmSimCliOptions& o) {
   return arm;
 }
 
+// The plans' fingers are points on the contacts; a finger of radius r fixed on the
+// end-effector must have its centre r off the contact, along the face's outward
+// normal. Each finger's offset is taken, in frame E, at the first waypoint where it
+// touches; it stays right through tips (object and end-effector turn together) and
+// is off by r times the angle a regrasp rolls the face under a finger, which the thin
+// fingers (kArmSimFingerRadius) keep below a millimetre.
+std::array<Vec2, 2> FingerOffsets(const Plan& plan, double radius) {
+  std::array<Vec2, 2> offsets{Vec2::Zero(), Vec2::Zero()};
+  for (int i = 0; i < 2; ++i) {
+    const Body finger = i == 0 ? Body::kFinger1 : Body::kFinger2;
+    for (const Waypoint& w : plan.waypoints) {
+      const PlanContact* c = FindContact(w, finger);
+      if (!c) continue;
+      const Vec2 d = w.fingers[1] - w.fingers[0];
+      const double phi = std::atan2(d.y(), d.x());
+      const Vec2 out_W = -radius * c->normal;
+      offsets[static_cast<std::size_t>(i)] = Vec2(std::cos(phi) * out_W.x() + std::sin(phi) * out_W.y(),
+                                                  -std::sin(phi) * out_W.x() + std::cos(phi) * out_W.y());
+      break;
+    }
+  }
+  return offsets;
+}
+
 // The scene of a plan: the object at the plan's first pose (the object file's true
 // object when one is given), the arm where the trajectory starts.
 ArmSimOptions FromPlan(const ArmSimCliOptions& o, const DdArm& arm) {
@@ -67,9 +91,6 @@ ArmSimOptions FromPlan(const ArmSimCliOptions& o, const DdArm& arm) {
   s.scene.object.pose = plan.waypoints.front().object_pose;
   s.scene.mu_ground = plan.mu_ground;
   s.scene.mu_finger = plan.mu_finger;
-  // The plans' fingers are points on the contacts. A finger of radius r fixed on the
-  // end-effector would sit r inside the object, and no fixed offset is right once a
-  // regrasp rolls the face under it, so armsim's fingers are thin rods at the points.
   s.scene.finger_radius = kArmSimFingerRadius;
   if (o.object_path) {
     const ObjectModel object = ReadObjectFile(*o.object_path, BundledSurfaces());
@@ -81,6 +102,7 @@ ArmSimOptions FromPlan(const ArmSimCliOptions& o, const DdArm& arm) {
   spec.arm = timed.arm;
   spec.delta = plan.delta;
   spec.q0 = timed.trajectory.Position(0.0);
+  spec.finger_offset_E = FingerOffsets(plan, kArmSimFingerRadius);
   s.scene.arm = spec;
   s.scene.fingers.clear();
   return s;

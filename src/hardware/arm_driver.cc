@@ -181,21 +181,70 @@ void ArmDriver::Fail(const DeviceError& error) {
 
 ArmState ArmDriver::Start() {
   if (failure_) throw *failure_;
-  try {
-    for (const int m : {modules_.m1, modules_.m2}) {
-      bus_.SetGains(m, limits_.kp, 0.0, limits_.kd);
-      bus_.SetTimeout(m, limits_.controller_timeout_s);
-    }
-    RequestBoth();
-  } catch (const DeviceError& error) {
-    Fail(error);
-  }
   pending_since_ = clock_();
   pending_sequence_ = bus_.sequence();
-  Await(std::numeric_limits<double>::infinity());
+  for (;;) {
+    try {
+      SendSettings();
+      RequestBoth();
+    } catch (const DeviceError& error) {
+      Fail(error);
+    }
+    Await(clock_() + kStartRetryS);  // throws after reply_timeout_s without a complete state
+    if (state_.fresh) break;
+  }
   state_.q_sent = state_.q;
   started_ = true;
   return state_;
+}
+
+void ArmDriver::SendSettings() {
+  for (const int m : {modules_.m1, modules_.m2}) {
+    bus_.SetGains(m, limits_.kp, 0.0, limits_.kd);
+    bus_.SetTimeout(m, limits_.controller_timeout_s);
+  }
+  settings_sent_ = clock_();
+}
+
+double ArmDriver::Tagged(int k, double value) {
+  const float f = static_cast<float>(value);
+  if (f != repeat_base_[k]) {
+    repeat_base_[k] = f;
+    repeats_[k] = 0;
+    return f;
+  }
+  repeats_[k] = (repeats_[k] + 1) % static_cast<int>(kSentHistory);
+  float tagged = f;
+  for (int i = 0; i < repeats_[k]; ++i) tagged = std::nextafter(tagged, std::numeric_limits<float>::infinity());
+  return tagged;
+}
+
+void ArmDriver::UpdateLatency() {
+  const double now = clock_();
+  double latency = 0.0;
+  const int ids[2] = {modules_.m1, modules_.m2};
+  for (int k = 0; k < 2; ++k) {
+    const Sample& echo = bus_.Reading(ids[k]).set_point;
+    if (!echo.valid()) continue;
+    const float held = static_cast<float>(echo.value);
+    for (auto it = sent_[k].rbegin(); it != sent_[k].rend(); ++it) {
+      if (it->first != held) continue;
+      latency = std::max(latency, echo.time - it->second);
+      break;
+    }
+  }
+  state_.latency = latency;
+  if (latency <= limits_.max_reply_latency_s) {
+    late_since_.reset();
+    return;
+  }
+  state_.fresh = false;
+  if (!late_since_) late_since_ = now;
+  if (now - *late_since_ < limits_.reply_timeout_s) return;
+  char text[160];
+  std::snprintf(text, sizeof text, "replies come %.0f ms late (limit %.0f ms) for %.3g s", 1e3 * latency,
+                1e3 * limits_.max_reply_latency_s, limits_.reply_timeout_s);
+  Fail(DeviceError(DeviceErrorKind::kNotResponding, bus_.link().Name(), text));
 }
 
 ArmState ArmDriver::Command(const Vec2& q_setpoint) {
@@ -203,13 +252,29 @@ ArmState ArmDriver::Command(const Vec2& q_setpoint) {
   if (!started_) throw std::logic_error("ArmDriver::Command before Start");
   if (!q_setpoint.allFinite())
     throw std::invalid_argument("ArmDriver::Command: a set point is not finite");
-  const SafeSetpoint s1 = ClampSetpoint(q_setpoint[0], state_.q[0], state_.w[0], limits_.theta1,
-                                        limits_.kp, limits_.kd, limits_.torque_limit);
-  const SafeSetpoint s2 = ClampSetpoint(q_setpoint[1], state_.q[1], state_.w[1], limits_.theta2,
-                                        limits_.kp, limits_.kd, limits_.torque_limit);
+  // The window is only as good as the angle it is centred on: when the last command got
+  // no fresh replies, or replies come late, the set points stay where they are (the
+  // motors then settle towards them, asking less and less).
+  SafeSetpoint s1, s2;
+  if (late_since_ || !state_.fresh) {
+    s1 = SafeSetpoint{state_.q_sent[0], q_setpoint[0] != state_.q_sent[0]};
+    s2 = SafeSetpoint{state_.q_sent[1], q_setpoint[1] != state_.q_sent[1]};
+  } else {
+    const double window_limit = kWindowShare * limits_.torque_limit;
+    s1 = ClampSetpoint(q_setpoint[0], state_.q[0], state_.w[0], limits_.theta1, limits_.kp, limits_.kd, window_limit);
+    s2 = ClampSetpoint(q_setpoint[1], state_.q[1], state_.w[1], limits_.theta2, limits_.kp, limits_.kd, window_limit);
+  }
   try {
+    if (clock_() - settings_sent_ >= kSettingsRefreshS) SendSettings();
+    s1.value = Tagged(0, s1.value);
+    s2.value = Tagged(1, s2.value);
     bus_.SetAngle(modules_.m1, s1.value);
     bus_.SetAngle(modules_.m2, s2.value);
+    const double sent_at = clock_();
+    for (int k = 0; k < 2; ++k) {
+      sent_[k].emplace_back(static_cast<float>(k == 0 ? s1.value : s2.value), sent_at);
+      if (sent_[k].size() > kSentHistory) sent_[k].pop_front();
+    }
     RequestBoth();
   } catch (const DeviceError& error) {
     Fail(error);
@@ -222,6 +287,7 @@ ArmState ArmDriver::Command(const Vec2& q_setpoint) {
     pending_sequence_ = bus_.sequence();
   }
   Await(now + kReplyWaitShare * limits_.controller_timeout_s);
+  UpdateLatency();
   return state_;
 }
 

@@ -246,18 +246,28 @@ ArmSimReport ArmSim::Report() const {
   ArmSimReport r = impl_->report;
   r.object_pose = impl_->scene.ObjectPose();
   r.sim_time = impl_->scene.time();
-  for (int m = 0; m < 2; ++m) r.max_torque_nm[m] = impl_->motors[m].max_demand();
+  for (int m = 0; m < 2; ++m) {
+    r.max_torque_nm[m] = impl_->motors[m].max_demand();
+    r.max_torque_time_s[m] = impl_->motors[m].max_demand_time();
+  }
   return r;
 }
 
 std::string ArmSimReportJson(const ArmSimReport& r) {
+  const auto pair = [](const std::array<double, 2>& v) {
+    std::ostringstream j;
+    j.precision(9);
+    j << '[' << v[0] << ", " << v[1] << ']';
+    return j.str();
+  };
+  const auto flag = [](bool b) { return b ? "true" : "false"; };
   std::ostringstream j;
   j.precision(9);
   j << "{\"object_pose\": [" << r.object_pose.x() << ", " << r.object_pose.y() << ", " << r.object_pose.z()
-    << "], \"lifted\": " << (r.lifted ? "true" : "false") << ", \"max_torque_nm\": [" << r.max_torque_nm[0] << ", "
-    << r.max_torque_nm[1] << "], \"packets\": {\"good\": " << r.good_packets << ", \"bad\": " << r.bad_packets
-    << "}, \"coast_received\": [" << (r.coast_received[0] ? "true" : "false") << ", "
-    << (r.coast_received[1] ? "true" : "false") << "], \"sim_time_s\": " << r.sim_time
+    << "], \"lifted\": " << flag(r.lifted) << ", \"max_torque_nm\": " << pair(r.max_torque_nm)
+    << ", \"packets\": {\"good\": " << r.good_packets << ", \"bad\": " << r.bad_packets
+    << "}, \"coast_received\": [" << flag(r.coast_received[0]) << ", " << flag(r.coast_received[1])
+    << "], \"max_torque_time_s\": " << pair(r.max_torque_time_s) << ", \"sim_time_s\": " << r.sim_time
     << ", \"max_lift_height_m\": " << r.max_lift_height << "}\n";
   return j.str();
 }

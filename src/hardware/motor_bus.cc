@@ -55,6 +55,7 @@ void MotorBus::RequestState(int module) {
   Send(iq::Get(iq::type::kMultiTurnAngleControl, iq::angle::kObsAngularDisplacement, id));
   Send(iq::Get(iq::type::kMultiTurnAngleControl, iq::angle::kObsAngularVelocity, id));
   Send(iq::Get(iq::type::kBrushlessDrive, iq::drive::kEstMotorTorque, id));
+  Send(iq::Get(iq::type::kMultiTurnAngleControl, iq::angle::kCtrlAngle, id));
 }
 
 // Keeps a reply's value; false for anything else (echoes, other entries, non-finite values).
@@ -70,6 +71,8 @@ bool MotorBus::Take(const iq::Message& message, double now) {
   } else if (message.type == iq::type::kMultiTurnAngleControl &&
              message.sub_id == iq::angle::kObsAngularVelocity) {
     sample = &reading.velocity;
+  } else if (message.type == iq::type::kMultiTurnAngleControl && message.sub_id == iq::angle::kCtrlAngle) {
+    sample = &reading.set_point;
   } else if (message.type == iq::type::kBrushlessDrive &&
              message.sub_id == iq::drive::kEstMotorTorque) {
     sample = &reading.torque;

@@ -65,7 +65,7 @@ MotorOutput SimulatedMotor::Update(double theta, double omega, double t, double 
   MotorOutput out;
   out.demand = settings_.kp * error + settings_.ki * integral_ - settings_.kd * omega;
   out.applied = std::clamp(out.demand, -limit, limit);
-  max_demand_ = std::max(max_demand_, std::abs(out.demand));
+  if (std::abs(out.demand) > max_demand_) max_demand_ = std::abs(out.demand), max_demand_time_ = t;
   return out;
 }
 

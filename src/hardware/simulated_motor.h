@@ -54,6 +54,8 @@ class SimulatedMotor {
   bool coast_received() const { return coast_received_; }
   /// The largest |demand| of any update while the controller was driving, N m.
   double max_demand() const { return max_demand_; }
+  /// When it was asked, s.
+  double max_demand_time() const { return max_demand_time_; }
   double set_point() const { return set_point_; }
   double timeout() const { return timeout_; }
 
@@ -66,6 +68,7 @@ class SimulatedMotor {
   double timeout_ = 0.0;  // s; 0: none
   double last_message_ = 0.0;
   double max_demand_ = 0.0;
+  double max_demand_time_ = 0.0;
 };
 
 }  // namespace tippick::hw

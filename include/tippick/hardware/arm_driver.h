@@ -26,12 +26,28 @@
 ///   decoder's bad frames show a broken line (more than half of the latest
 ///   kBrokenLineFrames frames refused), the driver coasts every module and throws
 ///   DeviceError(kNotResponding); every later Command() throws it again.
+/// - Late replies: every request also gets ctrl_angle back, the set point the module
+///   holds when it answers; its arrival time minus when that set point was sent is how
+///   late the replies come (ArmState::latency). Above max_reply_latency_s the readings
+///   are stale: the set points are held where they were (no command moves on a stale
+///   angle) and, late for reply_timeout_s on end, the driver coasts and throws
+///   DeviceError(kNotResponding). So that the echo names one command, a set point sent
+///   again is moved by one float ulp per repeat (at most kSentHistory - 1 ulps, 3e-5 rad at
+///   pi), which no encoder resolves.
+/// - Settings: Start() repeats the gains and the timeout with every request until a
+///   complete state arrives, and Command() sends them again every kSettingsRefreshS, so a
+///   lost frame cannot leave a module with gains the torque window does not assume.
+/// - Hold: after a command that got no fresh replies (lost, corrupt or late), the next
+///   one sends the same set points again instead of moving them.
+/// - Margin: the torque window uses kWindowShare of the torque limit; the rest covers the
+///   joint's motion during the command period the readings are old.
 /// - Stop: CoastAll() sends ctrl_coast to every module, best effort, several times; the
 ///   destructor calls it.
 
 #include <chrono>
 #include <cstdint>
 #include <deque>
+#include <limits>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -54,6 +70,7 @@ struct DriverLimits {
   double kd = 0.05;                    ///< angle_Kd, N m s/rad; ESTIMATE, tune on the arm
   double controller_timeout_s = 0.25;  ///< the controllers' own timeout (type 59 sub 8)
   double reply_timeout_s = 0.5;        ///< silence longer than this stops the arm
+  double max_reply_latency_s = 0.05;   ///< replies later than this are stale (five command periods at 100 Hz)
   double stop_within_s = 3.0;          ///< the most CoastAll() spends repeating its coasts
 };
 
@@ -84,7 +101,8 @@ struct ArmState {
   Vec2 torque = Vec2::Zero();  ///< sensed est_motor_torque of (m1, m2), N m
   Vec2 q_sent = Vec2::Zero();  ///< the set points sent, rad (after clamping)
   bool clamped = false;        ///< a set point was clamped
-  bool fresh = false;          ///< the replies to this command's request have arrived
+  bool fresh = false;          ///< the replies to this command's request have arrived, and not late
+  double latency = 0.0;        ///< s, how late the replies come (the set-point echo), the larger of the two modules
   double time = 0.0;           ///< monotonic s: when the oldest of these readings arrived
 };
 
@@ -98,6 +116,12 @@ class ArmDriver {
   static constexpr int kBrokenLineFrames = 16;
   /// How often CoastAll() repeats its coasts, so that one lost frame does not matter.
   static constexpr int kCoastRepeats = 3;
+  /// Start() repeats its settings and request this often until a state arrives, s.
+  static constexpr double kStartRetryS = 0.02;
+  /// Command() sends the gains and timeout again this often, s.
+  static constexpr double kSettingsRefreshS = 0.5;
+  /// The share of the torque limit the torque window gives the set points.
+  static constexpr double kWindowShare = 0.9;
 
   /// `link` and `log` (CSV event log, may be null) outlive the driver. Throws
   /// std::invalid_argument for limits out of range (kp <= 0, kd < 0, a time <= 0, an
@@ -126,6 +150,9 @@ class ArmDriver {
 
  private:
   void RequestBoth();
+  void SendSettings();
+  void UpdateLatency();
+  double Tagged(int k, double value);
   bool Complete() const;
   void TakeState();
   void Await(double cycle_end);
@@ -144,6 +171,16 @@ class ArmDriver {
   // sequence then (a reply with a larger one came after it).
   std::optional<double> pending_since_;
   std::uint64_t pending_sequence_ = 0;
+  // The set points sent to each module (as the float on the wire) and when; the latest
+  // kSentHistory, for the echo's latency.
+  static constexpr std::size_t kSentHistory = 256;
+  std::deque<std::pair<float, double>> sent_[2];
+  std::optional<double> late_since_;  // replies have come late since then
+  double settings_sent_ = 0.0;
+  // A set point repeated is sent kSentHistory ulps apart at most (repeats_ of them up
+  // from repeat_base_), so that every command in the history is a distinct float.
+  float repeat_base_[2] = {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::quiet_NaN()};
+  int repeats_[2] = {0, 0};
   struct FrameCount {
     std::uint64_t good, bad;
   };

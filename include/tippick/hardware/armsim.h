@@ -46,6 +46,7 @@ struct ArmSimReport {
   Vec3 object_pose = Vec3::Zero();    ///< x, y, theta at the end
   bool lifted = false;                ///< the pick criterion held for 1 s of simulated time at some point
   std::array<double, 2> max_torque_nm{0.0, 0.0};  ///< largest |torque| the controllers were asked, per motor
+  std::array<double, 2> max_torque_time_s{0.0, 0.0};  ///< simulated time it was asked, s
   std::uint64_t good_packets = 0;     ///< frames received with a valid CRC
   std::uint64_t bad_packets = 0;      ///< frames with a bad CRC or length
   std::array<bool, 2> coast_received{false, false};

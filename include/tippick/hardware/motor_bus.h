@@ -29,6 +29,7 @@ struct MotorReading {
   Sample angle;     ///< obs_angular_displacement (type 59), rad
   Sample velocity;  ///< obs_angular_velocity (type 59), rad/s
   Sample torque;    ///< est_motor_torque (type 50), N m
+  Sample set_point; ///< ctrl_angle (type 59) as the module holds it: how late replies come (ArmDriver)
 };
 
 /// The messages of the modules on one link. Every call writes at once; every message
