@@ -294,6 +294,11 @@ if(TIPPICK_BUILD_TESTS)
     set_tests_properties(bench_report PROPERTIES SKIP_RETURN_CODE 77)
     add_test(NAME golden_plans COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/golden/golden_plans_test.sh
              $<TARGET_FILE:tippick_cli> ${CMAKE_CURRENT_SOURCE_DIR})
+    # execute against armsim over a pseudo-terminal, in real time: run alone
+    # (`ctest -L e2e`), and never beside other tests, which would steal its clock.
+    add_test(NAME e2e_execute COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/hardware/e2e_test.py
+             $<TARGET_FILE:tippick_cli> ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e)
+    set_tests_properties(e2e_execute PROPERTIES LABELS e2e RUN_SERIAL TRUE TIMEOUT 900)
   endif()
 endif()
 
