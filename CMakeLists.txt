@@ -59,6 +59,7 @@ endfunction()
 
 tippick_module(geometry
   src/geometry/polygon.cc
+  src/geometry/input_file.cc
   src/geometry/mesh_reader.cc
   src/geometry/mesh_text.cc
   src/geometry/mesh_off.cc

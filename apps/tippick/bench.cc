@@ -109,8 +109,8 @@ void MakeFolder(const std::string& path) {
 void RegisterBench(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<BenchOptions>();
   CLI::App* c = app.add_subcommand("bench", "Benchmark planners on a suite of cases (OMPL benchmark logs)");
-  c->add_option("SUITE", o->suite, "suite file (YAML, docs/benchmarking.md)")->required();
-  c->add_option("-o,--output", o->output, "folder for the logs, one CASE.log per case")->required();
+  c->add_option("SUITE", o->suite, "suite file (YAML, docs/benchmarking.md)")->required()->check(FileName());
+  c->add_option("-o,--output", o->output, "folder for the logs, one CASE.log per case")->required()->check(FileName());
   c->add_option("--shard", o->shard, "run only cases k with k % N == I - 1 (I/N, default 1/1)");
   c->add_option("--seed", o->seed, "base random seed (default 1)")->transform(SeedValidator());
   c->callback([o, &exit_code] { exit_code = RunBench(*o); });

@@ -4,7 +4,6 @@
 
 #include <cstdint>
 #include <ostream>
-#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -86,10 +85,10 @@ Plan ReadPlanForReplay(const std::string& path, bool unverified, std::ostream& n
 /// leading zeros dropped (give it with ->transform, which may change the text).
 CLI::Validator SeedValidator();
 
-/// A file-name option given as '' is a usage error (it would otherwise be ignored).
-inline void RequireFileName(const std::optional<std::string>& value, const char* flag) {
-  if (value && value->empty()) throw CLI::ValidationError(flag, "needs a file name, got ''");
-}
+/// Checks a file or folder name given on the command line: '' is a usage error (the
+/// command would otherwise ignore the option, or report a file with no name). Give
+/// it with ->check on every option that names a file.
+CLI::Validator FileName();
 
 /// Creates a folder (one level) unless it exists; throws InputError(kUnreadable).
 void MakeFolder(const std::string& path);

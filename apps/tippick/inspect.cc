@@ -129,7 +129,7 @@ void RegisterInspect(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<InspectOptions>();
   CLI::App* command = app.add_subcommand(
       "inspect", "Show the planar model of an object: polygon, hull, CoM, resting edges, antipodal pairs");
-  command->add_option("OBJECT", options->object_path, "object file (YAML)")->required();
+  command->add_option("OBJECT", options->object_path, "object file (YAML)")->required()->check(FileName());
   command->add_option("--delta", options->delta, "finger distance, m");
   command->add_option("--mu-finger", options->mu_finger, "finger friction coefficient");
   command->add_flag("--json", options->json, "print one JSON object");

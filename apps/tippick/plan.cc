@@ -107,8 +107,6 @@ int RunPlan(const PlanOptions& o) {
     throw CLI::ValidationError("--time", "must be a number of seconds in (0, " + Shown(input_limits::kMaxPlanTime) +
                                              "], got " + Shown(o.time_limit));
   }
-  RequireFileName(o.scene, "--scene");
-  RequireFileName(o.arm, "--arm");
   if (!o.delta) throw CLI::RequiredError("--delta");
   if (!(std::isfinite(*o.delta) && *o.delta > 0.0)) ThrowInvalidData("--delta must be a finite distance > 0 m");
   if (!(std::isfinite(o.finger_radius) && o.finger_radius >= 0.0)) {
@@ -229,7 +227,7 @@ int RunPlan(const PlanOptions& o) {
 void RegisterPlan(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<PlanOptions>();
   CLI::App* c = app.add_subcommand("plan", "Plan a pick (default) or a place of an object");
-  c->add_option("OBJECT", o->object_path, "object file (YAML)");
+  c->add_option("OBJECT", o->object_path, "object file (YAML)")->check(FileName());
   c->add_option("--delta", o->delta, "finger distance, m");
   c->add_option("--mu-ground", o->mu_ground, "object-ground friction coefficient");
   c->add_option("--surface", o->surface, "ground surface name from data/surfaces.yaml");
@@ -254,10 +252,10 @@ void RegisterPlan(CLI::App& app, int& exit_code) {
   c->add_option("--time", o->time_limit, "planning time limit of an OMPL planner, s (default 10; the search stops at its first plan)");
   c->add_option("--seed", o->seed, "random seed of an OMPL planner (default 1); recorded for the deterministic analytic planner (default 0)")
       ->transform(SeedValidator());
-  c->add_option("-o,--output", o->output, "plan file to write (JSON)");
-  c->add_option("--svg", o->svg, "also write the plan's storyboard (SVG)");
-  c->add_option("--scene", o->scene, "scene file: obstacles and the start x (YAML)");
-  c->add_option("--arm", o->arm, "arm file: plan within its reach and joint limits (YAML; OMPL planners)");
+  c->add_option("-o,--output", o->output, "plan file to write (JSON)")->check(FileName());
+  c->add_option("--svg", o->svg, "also write the plan's storyboard (SVG)")->check(FileName());
+  c->add_option("--scene", o->scene, "scene file: obstacles and the start x (YAML)")->check(FileName());
+  c->add_option("--arm", o->arm, "arm file: plan within its reach and joint limits (YAML; OMPL planners)")->check(FileName());
   c->add_flag("--place", o->place, "plan a place instead of a pick");
   c->add_flag("--json", o->json, "print the summary as JSON");
   c->add_flag("--list-planners", o->list_planners, "print the accepted planner names and exit");

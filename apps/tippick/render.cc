@@ -17,8 +17,8 @@ void RegisterRender(CLI::App& app, int& exit_code) {
   auto frames = std::make_shared<int>(0);
   CLI::App* c = app.add_subcommand("render", "Draw a plan as an SVG storyboard or animation");
   c->footer("A plan that is not solved is drawn as one panel with its reason (exit 0).");
-  c->add_option("PLAN", *path, "plan file (JSON)")->required();
-  c->add_option("-o,--output", *output, "SVG file to write")->required();
+  c->add_option("PLAN", *path, "plan file (JSON)")->required()->check(FileName());
+  c->add_option("-o,--output", *output, "SVG file to write")->required()->check(FileName());
   c->add_flag("--animate", *animate, "one looping animated panel instead of a storyboard");
   c->add_option("--frames", *frames,
                 "storyboard panels (default 10), or with --animate the most waypoints "

@@ -343,20 +343,21 @@ int RunSimulate(const SimulateOptions& o) {
 void RegisterSimulate(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<SimulateOptions>();
   CLI::App* c = app.add_subcommand("simulate", "Replay a plan in a physics engine (MuJoCo): success and why not");
-  c->add_option("PLAN", o->plan, "plan file (JSON)");
+  c->add_option("PLAN", o->plan, "plan file (JSON)")->check(FileName());
   c->add_option("--trajectory", o->trajectory,
                 "replay this trajectory of PLAN (tippick trajectory's CSV): the fingers follow its samples, the plan "
-                "gives the object and what is checked");
+                "gives the object and what is checked")
+      ->check(FileName());
   c->add_flag("--unverified", o->unverified,
               "replay a plan that tippick verify rejects by its waypoint rules (1-5, start, end), and say so; "
               "without it such a plan is refused (exit 65)");
   c->add_flag("--guarded", o->guarded,
               "run the reactive guards: a regrasp's landing waits until finger 2 presses, the lift's start until a "
               "listed finger touches (default: open loop, as an arm playing its trajectory)");
-  c->add_option("--suite", o->suite, "plan and simulate every case of a suite file instead (YAML)");
-  c->add_option("-o,--output", o->output, "with --suite: folder for SUITE_simulation.{csv,md,svg}");
+  c->add_option("--suite", o->suite, "plan and simulate every case of a suite file instead (YAML)")->check(FileName());
+  c->add_option("-o,--output", o->output, "with --suite: folder for SUITE_simulation.{csv,md,svg}")->check(FileName());
   c->add_option("--paper", o->reference,
-                "with --suite: the paper's results, one row per case (default SUITE_paper.csv beside the suite)");
+                "with --suite: the paper's results, one row per case (default SUITE_paper.csv beside the suite)")->check(FileName());
   c->add_option("--planner", o->planner, "with --suite: planner of the cases (default analytic)");
   c->add_option("--screen", o->screen,
                 "with --suite: plan with every planner of the suite and keep the plan that does best in a "

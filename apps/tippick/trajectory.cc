@@ -56,7 +56,6 @@ int RunTrajectory(const TrajectoryOptions& o) {
   CheckLimit(o.limits.max_linear_acceleration, lim::kMinLinearAcceleration, "--max-accel", "m/s^2");
   CheckLimit(o.limits.max_angular_speed, lim::kMinAngularSpeed, "--max-angular-speed", "rad/s");
   CheckLimit(o.limits.max_angular_acceleration, lim::kMinAngularAcceleration, "--max-angular-accel", "rad/s^2");
-  RequireFileName(o.arm_path, "--arm");
   RefuseOutputOverInput({{"-o", o.output}}, {{"PLAN", o.plan_path}, {"--arm", o.arm_path.value_or("")}});
   const Plan plan = ReadPlanForReplay(o.plan_path, o.unverified, std::cout);
   std::optional<DdArm> arm;
@@ -106,10 +105,10 @@ void RegisterTrajectory(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<TrajectoryOptions>();
   CLI::App* c = app.add_subcommand(
       "trajectory", "Time a solved plan: end-effector path and, with an arm, joint angles (CSV)");
-  c->add_option("PLAN", o->plan_path, "plan file (JSON)")->required();
+  c->add_option("PLAN", o->plan_path, "plan file (JSON)")->required()->check(FileName());
   CLI::Option* arm =
-      c->add_option("--arm", o->arm_path, "arm file (YAML), e.g. data/arms/dd_arm.yaml");
-  c->add_option("-o,--output", o->output, "trajectory file to write (CSV)")->required();
+      c->add_option("--arm", o->arm_path, "arm file (YAML), e.g. data/arms/dd_arm.yaml")->check(FileName());
+  c->add_option("-o,--output", o->output, "trajectory file to write (CSV)")->required()->check(FileName());
   c->add_flag("--unverified", o->unverified,
               "time a plan that tippick verify rejects by its waypoint rules (1-5, start, end), and say so; "
               "without it such a plan is refused (exit 65)");

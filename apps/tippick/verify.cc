@@ -41,11 +41,16 @@ CLI::Validator SeedValidator() {
       "SEED");
 }
 
+CLI::Validator FileName() {
+  return CLI::Validator([](const std::string& text) { return text.empty() ? "needs a file name, got ''" : ""; },
+                        "FILE");
+}
+
 void RegisterVerify(CLI::App& app, int& exit_code) {
   auto path = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
   CLI::App* c = app.add_subcommand("verify", "Re-check every waypoint of a plan file");
-  c->add_option("PLAN", *path, "plan file (JSON)")->required();
+  c->add_option("PLAN", *path, "plan file (JSON)")->required()->check(FileName());
   c->add_flag("--json", *json, "print the report as JSON");
   c->callback([path, json, &exit_code] {
     const VerifyReport report = VerifyPlan(ReadPlanFile(*path));

@@ -15,6 +15,7 @@
 #include <system_error>
 #include <vector>
 
+#include "geometry/input_file.h"
 #include "geometry/mesh_text.h"
 #include "tippick/errors.h"
 #include "tippick/geometry/mesh.h"
@@ -27,46 +28,6 @@ using mesh_detail::Quote;
 using mesh_detail::StripByteOrderMark;
 
 namespace {
-
-std::string ReadWholeFile(const std::string& path, std::size_t max_bytes) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::file_status status = fs::status(path, ec);
-  if (ec || !fs::exists(status)) {
-    ThrowUnreadable(path + ": cannot open: " + (ec ? ec.message() : "no such file"));
-  }
-  if (fs::is_directory(status)) ThrowUnreadable(path + ": cannot read: is a directory");
-  // A device or pipe (/dev/zero, say) could stream without end.
-  if (!fs::is_regular_file(status)) ThrowUnreadable(path + ": cannot read: not a regular file");
-  const std::uintmax_t size = fs::file_size(path, ec);
-  if (!ec && size > max_bytes) {
-    ThrowInvalidData(path + ": file is " + std::to_string(size) +
-                     " bytes, more than the limit of " + std::to_string(max_bytes));
-  }
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
-                                                       &std::fclose);
-  if (!file) {
-    ThrowUnreadable(path + ": cannot open: " + std::generic_category().message(errno));
-  }
-  // Read in chunks, so a file that grows or lies about its size still meets the cap.
-  std::string bytes;
-  std::vector<char> chunk(1 << 20);
-  while (true) {
-    const std::size_t got = std::fread(chunk.data(), 1, chunk.size(), file.get());
-    if (got > 0) {
-      if (bytes.size() + got > max_bytes) {
-        ThrowInvalidData(path + ": file is larger than the limit of " + std::to_string(max_bytes) +
-                         " bytes");
-      }
-      bytes.append(chunk.data(), got);
-    }
-    if (got < chunk.size()) break;
-  }
-  if (std::ferror(file.get())) {
-    ThrowUnreadable(path + ": cannot read: " + std::generic_category().message(errno));
-  }
-  return bytes;
-}
 
 const char* FormatName(MeshFormat format) {
   switch (format) {
@@ -135,7 +96,7 @@ TriangleMesh ParseMesh(std::string_view bytes, MeshFormat format, const std::str
 TriangleMesh ReadMeshFile(const std::string& path, const MeshLimits& limits) {
   try {
     const MeshFormat format = MeshFormatFromPath(path);
-    return ParseMesh(ReadWholeFile(path, limits.max_file_bytes), format, path, limits);
+    return ParseMesh(ReadInputFile(path, limits.max_file_bytes, "a mesh file"), format, path, limits);
   } catch (const InputError&) {
     throw;
   } catch (const std::bad_alloc&) {

@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "geometry/input_file.h"
 #include "io/yaml_field.h"
 #include "tippick/errors.h"
 #include "tippick/io/input_limits.h"
@@ -128,6 +129,6 @@ DdArm ParseArmYaml(const std::string& text, const std::string& name) {
   return io::GuardedParse(name, "arm file", [&] { return ParseArm(text, name); });
 }
 
-DdArm ReadArmFile(const std::string& path) { return ParseArmYaml(io::ReadSmallTextFile(path, kMaxArmBytes, "an arm file"), path); }
+DdArm ReadArmFile(const std::string& path) { return ParseArmYaml(ReadInputFile(path, kMaxArmBytes, "an arm file"), path); }
 
 }  // namespace tippick

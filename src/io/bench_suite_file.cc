@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <set>
 
+#include "geometry/input_file.h"
 #include "io/yaml_field.h"
 #include "tippick/errors.h"
 #include "tippick/io/input_limits.h"
@@ -124,7 +125,7 @@ BenchSuite ParseBenchSuiteYaml(const std::string& text, const std::string& path)
 }
 
 BenchSuite ReadBenchSuiteFile(const std::string& path) {
-  return ParseBenchSuiteYaml(io::ReadSmallTextFile(path, kMaxSuiteBytes, "a suite file"), path);
+  return ParseBenchSuiteYaml(ReadInputFile(path, kMaxSuiteBytes, "a suite file"), path);
 }
 
 PlanningProblem LoadBenchCase(const BenchCase& c, const SurfaceTable& surfaces) {

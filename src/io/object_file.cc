@@ -12,6 +12,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "tippick/errors.h"
+#include "geometry/input_file.h"
 #include "io/yaml_field.h"
 #include "tippick/geometry/mesh.h"
 
@@ -95,7 +96,7 @@ std::string FileStem(const std::string& name) { return fs::path(name).stem().str
 }  // namespace
 
 SurfaceTable ReadSurfaceFile(const std::string& path) {
-  const YAML::Node root = io::ParseYamlText(io::ReadSmallTextFile(path, kMaxYamlBytes, "an object or surface file"), path);
+  const YAML::Node root = io::ParseYamlText(ReadInputFile(path, kMaxYamlBytes, "an object or surface file"), path);
   const Field top(path, root, "");
   top.OnlyKeys({"surfaces"});
   const Field surfaces = top.Child("surfaces");
@@ -240,7 +241,7 @@ ObjectModel ParseObjectYaml(const std::string& text, const std::string& name,
 }
 
 ObjectModel ReadObjectFile(const std::string& path, const SurfaceTable& surfaces) {
-  const std::string text = io::ReadSmallTextFile(path, kMaxYamlBytes, "an object or surface file");
+  const std::string text = ReadInputFile(path, kMaxYamlBytes, "an object or surface file");
   const std::string base_dir = fs::path(path).parent_path().string();
   return ParseObjectYaml(text, path, base_dir.empty() ? "." : base_dir, surfaces);
 }

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "geometry/input_file.h"
 #include "tippick/errors.h"
 #include "tippick/io/output_file.h"
 #include "tippick/planning/limits.h"
@@ -399,19 +400,7 @@ Plan ParsePlanJson(const std::string& text, const std::string& name) {
 }
 
 Plan ReadPlanFile(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) ThrowUnreadable(path + ": no such file");
-  const auto size = std::filesystem::file_size(path, ec);
-  if (ec) ThrowUnreadable(path + ": cannot read: " + ec.message());
-  if (size > limits::kMaxPlanBytes) {
-    ThrowInvalidData(path + ": plan file larger than " + std::to_string(limits::kMaxPlanBytes >> 20) + " MiB");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) ThrowUnreadable(path + ": cannot open");
-  std::string text(static_cast<std::size_t>(size), '\0');  // one copy of the file, no more
-  in.read(text.data(), static_cast<std::streamsize>(size));
-  if (!in) ThrowUnreadable(path + ": cannot read");
-  return ParsePlanJson(text, path);
+  return ParsePlanJson(ReadInputFile(path, limits::kMaxPlanBytes, "a plan file"), path);
 }
 
 }  // namespace tippick

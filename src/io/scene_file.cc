@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "geometry/input_file.h"
 #include "io/yaml_field.h"
 #include "planning/start_edges.h"
 #include "tippick/errors.h"
@@ -132,7 +133,7 @@ void CheckSceneStart(const PlanningProblem& problem, const std::string& scene_pa
 }
 
 Scene ReadSceneFile(const std::string& path) {
-  return ParseSceneYaml(io::ReadSmallTextFile(path, kMaxSceneBytes, "a scene file"), path);
+  return ParseSceneYaml(ReadInputFile(path, kMaxSceneBytes, "a scene file"), path);
 }
 
 }  // namespace tippick

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "geometry/input_file.h"
 #include "io/yaml_field.h"
 #include "io/xml_text.h"
 #include "tippick/errors.h"
@@ -60,7 +61,7 @@ std::string Failures(const SimulationRow& row) {
 }  // namespace
 
 std::vector<PaperRow> ReadPaperTable(const std::string& path) {
-  std::istringstream in(io::ReadSmallTextFile(path, kMaxTableBytes, "paper table"));
+  std::istringstream in(ReadInputFile(path, kMaxTableBytes, "paper table"));
   std::string line;
   const std::vector<std::string> header{"object_id", "object", "mass_g", "task", "platform", "surface", "trials", "successes"};
   if (!std::getline(in, line) || SplitCsvLine(line) != header) {

@@ -1,51 +1,11 @@
 #include "io/yaml_field.h"
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "tippick/errors.h"
 
 namespace tippick::io {
-
-namespace fs = std::filesystem;
-
-std::string ReadSmallTextFile(const std::string& path, std::uintmax_t max_bytes, const char* what) {
-  std::error_code ec;
-  // One status (following links) says what the path is before anything opens it: a
-  // FIFO would block the open, a device never end.
-  const fs::file_status status = fs::status(path, ec);
-  switch (status.type()) {
-    case fs::file_type::regular:
-      break;
-    case fs::file_type::not_found:
-      ThrowUnreadable(path + ": no such file");
-    case fs::file_type::directory:
-      ThrowUnreadable(path + ": not a regular file (a directory)");
-    case fs::file_type::fifo:
-      ThrowUnreadable(path + ": not a regular file (a FIFO)");
-    case fs::file_type::character:
-    case fs::file_type::block:
-      ThrowUnreadable(path + ": not a regular file (a device)");
-    case fs::file_type::none:
-      ThrowUnreadable(path + ": cannot read: " + ec.message());
-    default:
-      ThrowUnreadable(path + ": not a regular file");
-  }
-  const std::uintmax_t size = fs::file_size(path, ec);
-  if (ec) ThrowUnreadable(path + ": cannot read: " + ec.message());
-  if (size > max_bytes) {
-    ThrowInvalidData(path + ": file is " + std::to_string(size) + " bytes; " + what + " is at most " +
-                     std::to_string(max_bytes));
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) ThrowUnreadable(path + ": cannot open for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) ThrowUnreadable(path + ": read error");
-  return text.str();
-}
 
 bool IsValidUtf8(const std::string& text) {
   const auto* p = reinterpret_cast<const unsigned char*>(text.data());

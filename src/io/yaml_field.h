@@ -16,11 +16,6 @@
 
 namespace tippick::io {
 
-/// Whole text of a regular file of at most max_bytes; kUnreadable when it is missing,
-/// not a regular file (a directory, FIFO or device) or cannot be read, kInvalidData
-/// when it is too large. `what` names the kind of file in messages.
-std::string ReadSmallTextFile(const std::string& path, std::uintmax_t max_bytes, const char* what);
-
 /// Parses YAML text; syntax errors become InputError with the line. The document is
 /// then walked once: a mapping with a key twice (yaml-cpp would keep one silently), a
 /// scalar that is not valid UTF-8, or more than kMaxYamlNodes nodes (aliases

@@ -4,18 +4,23 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "geometry/input_file.h"
 #include "tippick/errors.h"
 #include "tippick/trajectory/trajectory.h"
 
 namespace tippick {
 namespace {
+
+// Bytes of a trajectory file: the trajectory's cap of 10 million samples
+// (trajectory.cc) at the ~150 bytes of a row without an arm and ~250 with one.
+// The file is held whole while it is parsed, and its samples take a third of it.
+constexpr std::uintmax_t kMaxTrajectoryBytes = std::uintmax_t{3} << 30;
 
 std::vector<std::string> SplitCells(const std::string& line) {
   std::vector<std::string> cells;
@@ -39,9 +44,17 @@ double Number(const std::string& cell, const std::string& where) {
 }  // namespace
 
 TrajectorySamples ParseTrajectoryCsv(const std::string& text, const std::string& name) {
-  std::istringstream in(text);
+  // Line by line over the text itself: a stream over it would copy the whole file.
+  std::size_t at = 0;
   std::string line;
-  if (!std::getline(in, line)) ThrowInvalidData(name + ": empty, expected a trajectory CSV header");
+  const auto next_line = [&]() {
+    if (at >= text.size()) return false;
+    const std::size_t end = std::min(text.find('\n', at), text.size());
+    line.assign(text, at, end - at);
+    at = end + 1;
+    return true;
+  };
+  if (!next_line()) ThrowInvalidData(name + ": empty, expected a trajectory CSV header");
   if (!line.empty() && line.back() == '\r') line.pop_back();
   const std::vector<std::string> header = SplitCells(line);
   const auto column = [&](const char* wanted) {
@@ -54,7 +67,7 @@ TrajectorySamples ParseTrajectoryCsv(const std::string& text, const std::string&
   const std::size_t f[4] = {column("finger1_x_m"), column("finger1_y_m"), column("finger2_x_m"),
                             column("finger2_y_m")};
   TrajectorySamples out;
-  for (int number = 2; std::getline(in, line); ++number) {
+  for (std::size_t number = 2; next_line(); ++number) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
     const std::string where = name + ": line " + std::to_string(number);
@@ -77,17 +90,7 @@ TrajectorySamples ParseTrajectoryCsv(const std::string& text, const std::string&
 }
 
 TrajectorySamples ReadTrajectoryCsv(const std::string& path) {
-  // What the path is, before opening it: a FIFO would block, a device never end.
-  std::error_code ec;
-  const std::filesystem::file_type type = std::filesystem::status(path, ec).type();
-  if (type == std::filesystem::file_type::not_found) ThrowUnreadable(path + ": no such file");
-  if (type != std::filesystem::file_type::regular) ThrowUnreadable(path + ": not a regular file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) ThrowUnreadable(path + ": cannot open");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) ThrowUnreadable(path + ": read error");
-  return ParseTrajectoryCsv(text.str(), path);
+  return ParseTrajectoryCsv(ReadInputFile(path, kMaxTrajectoryBytes, "a trajectory file"), path);
 }
 
 }  // namespace tippick
