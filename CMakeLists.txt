@@ -221,6 +221,7 @@ if(TIPPICK_BUILD_TESTS)
   add_executable(tippick_tests
     tests/test_main.cc
     tests/geometry/polygon_test.cc
+    tests/geometry/input_file_test.cc
     tests/geometry/mesh_reader_test.cc
     tests/geometry/mesh_projection_test.cc
     tests/mechanics/equilibrium_test.cc
@@ -262,6 +263,8 @@ if(TIPPICK_BUILD_TESTS)
     add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/cli_test.sh
              $<TARGET_FILE:tippick_cli> ${CMAKE_CURRENT_SOURCE_DIR})
     add_test(NAME cli_plan_files COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/plan_files_test.py
+             $<TARGET_FILE:tippick_cli> ${CMAKE_CURRENT_SOURCE_DIR})
+    add_test(NAME cli_hostile COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/hostile_cases.py
              $<TARGET_FILE:tippick_cli> ${CMAKE_CURRENT_SOURCE_DIR})
     add_test(NAME plans COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/tools/check_plan_test.sh $<TARGET_FILE:tippick_cli> ${CMAKE_CURRENT_SOURCE_DIR})
     add_test(NAME ompl_plans COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/tools/ompl_plans_test.py $<TARGET_FILE:tippick_cli> ${CMAKE_CURRENT_SOURCE_DIR})

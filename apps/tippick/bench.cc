@@ -52,11 +52,11 @@ std::string LogPath(const std::string& folder, const BenchCase& c) { return fold
 int RunBench(const BenchOptions& o) {
   const auto [shard, shards] = ParseShard(o.shard);
   const BenchSuite suite = ReadBenchSuiteFile(o.suite);
-  std::vector<NamedPath> logs;
-  for (const BenchCase& c : suite.cases) logs.push_back({"-o", LogPath(o.output, c)});
-  RefuseOutputOverInput(logs, SuiteInputs(o.suite, suite));
   // Every case's files are checked before anything is written or run.
   const std::vector<PlanningProblem> problems = LoadBenchCases(suite, BundledSurfaces());
+  std::vector<NamedPath> logs;
+  for (const BenchCase& c : suite.cases) logs.push_back({"-o", LogPath(o.output, c)});
+  RefuseOutputOverInput(logs, SuiteInputs(o.suite, suite, problems));
   MakeFolder(o.output);
   SeedOmplOnce(o.seed);
   SetOmplConsole(false);

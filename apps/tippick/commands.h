@@ -15,6 +15,7 @@
 
 namespace tippick {
 struct BenchSuite;
+struct PlanningProblem;
 }
 
 namespace tippick::cli {
@@ -69,8 +70,10 @@ using NamedPath = std::pair<std::string, std::string>;
 /// any work, so that an input is never overwritten.
 void RefuseOutputOverInput(const std::vector<NamedPath>& outputs, const std::vector<NamedPath>& inputs);
 
-/// The files a suite reads: the suite file itself, each case's object and scene file.
-std::vector<NamedPath> SuiteInputs(const std::string& suite_path, const BenchSuite& suite);
+/// The files a suite reads: the suite file itself, each case's object and scene file,
+/// and the mesh file each case's object names (`problems`: LoadBenchCases of the suite).
+std::vector<NamedPath> SuiteInputs(const std::string& suite_path, const BenchSuite& suite,
+                                   const std::vector<PlanningProblem>& problems);
 
 /// Reads a plan file for replaying it (simulate, trajectory): a plan VerifyPlan
 /// rejects is refused (InputError kInvalidData, exit 65, the violation in the

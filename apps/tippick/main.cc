@@ -10,10 +10,12 @@
 #include <exception>
 #include <iostream>
 #include <new>
+#include <string>
 
 #include "commands.h"
 #include "tippick/errors.h"
 #include "tippick/io/output_file.h"
+#include "tippick/planning/printable.h"
 
 namespace {
 
@@ -66,6 +68,19 @@ int FinishStdout(int exit_code) {
   return exit_code >= tippick::cli::kExitUsage ? exit_code : tippick::cli::kExitIoErr;
 }
 
+// An error message as printed: one line without control characters, whatever a
+// library or a file put in it. Messages that escape file text themselves pass as
+// they are (escaping them again would double their backslashes).
+std::string ErrorLine(const std::string& what) {
+  bool plain = tippick::IsValidUtf8(what);
+  for (std::size_t i = 0; plain && i < what.size(); ++i) {
+    const auto c = static_cast<unsigned char>(what[i]);
+    const bool c1 = c == 0xC2 && i + 1 < what.size() && static_cast<unsigned char>(what[i + 1]) <= 0x9F;
+    plain = c >= 0x20 && c != 0x7F && !c1;
+  }
+  return plain ? what : tippick::PrintableText(what);
+}
+
 }  // namespace
 
 static int Run(int argc, char** argv) {
@@ -92,16 +107,16 @@ static int Run(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "tippick: error: " << e.what() << " (see --help)\n";
+    std::cerr << "tippick: error: " << ErrorLine(e.what()) << " (see --help)\n";
     return kExitUsage;
   } catch (const tippick::InputError& e) {
-    std::cerr << "tippick: error: " << e.what() << '\n';
+    std::cerr << "tippick: error: " << ErrorLine(e.what()) << '\n';
     return e.kind() == tippick::InputErrorKind::kUnreadable ? kExitNoInput : kExitDataErr;
   } catch (const std::bad_alloc&) {
     std::cerr << "tippick: error: out of memory\n";
     return kExitInternal;
   } catch (const std::exception& e) {
-    std::cerr << "tippick: error: internal error: " << e.what() << '\n';
+    std::cerr << "tippick: error: internal error: " << ErrorLine(e.what()) << '\n';
     return kExitInternal;
   }
 }

@@ -5,6 +5,7 @@
 #include "commands.h"
 #include "tippick/io/bench_suite_file.h"
 #include "tippick/io/output_file.h"
+#include "tippick/planning/problem.h"
 
 namespace tippick::cli {
 
@@ -26,11 +27,14 @@ void RefuseOutputOverInput(const std::vector<NamedPath>& outputs, const std::vec
   }
 }
 
-std::vector<NamedPath> SuiteInputs(const std::string& suite_path, const BenchSuite& suite) {
+std::vector<NamedPath> SuiteInputs(const std::string& suite_path, const BenchSuite& suite,
+                                   const std::vector<PlanningProblem>& problems) {
   std::vector<NamedPath> inputs{{"SUITE", suite_path}};
-  for (const BenchCase& c : suite.cases) {
+  for (std::size_t k = 0; k < suite.cases.size(); ++k) {
+    const BenchCase& c = suite.cases[k];
     inputs.push_back({"object of case " + c.name, c.object});
     if (c.scene) inputs.push_back({"scene of case " + c.name, *c.scene});
+    if (k < problems.size()) inputs.push_back({"mesh of case " + c.name, problems[k].object.mesh_file});
   }
   return inputs;
 }

@@ -67,7 +67,10 @@ void CheckCoefficient(const std::optional<double>& mu, const char* flag) {
 
 // What the plan file will hold must be what its readers take (limits.h): refused
 // here, before planning, rather than written and then refused by every reader.
-void CheckFileLimits(const PlanningProblem& p, const std::string& object_path) {
+// `mu_ground_from`, `mu_finger_from`: where each coefficient came from (a flag or the
+// object file's field), for the message.
+void CheckFileLimits(const PlanningProblem& p, const std::string& object_path, const std::string& mu_ground_from,
+                     const std::string& mu_finger_from) {
   const auto check = [](double v, const limits::Range& r, const std::string& what) {
     if (!r.Contains(v)) {
       char range[192];
@@ -78,8 +81,8 @@ void CheckFileLimits(const PlanningProblem& p, const std::string& object_path) {
   };
   check(p.gripper.delta, limits::kDelta, "--delta");
   check(p.gripper.finger_radius, limits::kFingerRadius, "--finger-radius");
-  check(p.mu_ground, limits::kFriction, "ground friction");
-  check(p.mu_finger, limits::kFriction, "finger friction");
+  check(p.mu_ground, limits::kFriction, mu_ground_from);
+  check(p.mu_finger, limits::kFriction, mu_finger_from);
   check(p.object.mass, limits::kMass, object_path + ": mass");
   for (const Vec2& v : p.object.polygon.vertices()) {
     check(v.x(), limits::kCoordinate, object_path + ": polygon x");
@@ -127,6 +130,7 @@ int RunPlan(const PlanOptions& o) {
   }
   const SurfaceTable surfaces = BundledSurfaces();
   const ObjectModel object = ReadObjectFile(o.object_path, surfaces);
+  RefuseOutputOverInput({{"-o", o.output}, {"--svg", o.svg}}, {{"OBJECT's mesh", object.mesh_file}});
 
   PlanningProblem problem{object, GripperSpec{*o.delta, o.finger_radius}};
   if (o.max_grip_force) problem.gripper.max_grip_force = *o.max_grip_force;
@@ -143,7 +147,10 @@ int RunPlan(const PlanOptions& o) {
   }
   problem.rest_edge = o.rest_edge.value_or(object.rest_edge.value_or(-1));
   problem.task = o.place ? Task::kPlace : Task::kPick;
-  CheckFileLimits(problem, o.object_path);
+  const std::string from_file = o.object_path + ": friction.";
+  CheckFileLimits(problem, o.object_path,
+                  o.mu_ground ? "--mu-ground" : o.surface ? "--surface " + *o.surface : from_file + "ground",
+                  o.mu_finger ? "--mu-finger" : from_file + "finger");
   if (problem.rest_edge >= 0) {
     const std::vector<RestingEdge> resting = StableRestingEdges(object.polygon, object.com);
     std::string stable;

@@ -212,12 +212,12 @@ int RunSuite(const SimulateOptions& o, const NoiseModel& noise, int trials) {
     if (std::filesystem::exists(beside)) reference = beside.string();
   }
   const std::string base = o.output + "/" + suite.name + "_simulation";
-  std::vector<NamedPath> inputs = SuiteInputs(o.suite, suite);
-  inputs.push_back({"--paper", reference});
-  RefuseOutputOverInput({{"-o", base + ".csv"}, {"-o", base + ".md"}, {"-o", base + ".svg"}}, inputs);
   const std::vector<std::optional<PaperRow>> paper = PaperRows(suite, reference);
   // Every case's files are checked before anything is written or run.
   const std::vector<PlanningProblem> problems = LoadBenchCases(suite, BundledSurfaces());
+  std::vector<NamedPath> inputs = SuiteInputs(o.suite, suite, problems);
+  inputs.push_back({"--paper", reference});
+  RefuseOutputOverInput({{"-o", base + ".csv"}, {"-o", base + ".md"}, {"-o", base + ".svg"}}, inputs);
   MakeFolder(o.output);
   // Candidates: --planner alone, or with --screen every planner of the suite.
   const std::vector<std::string> planners = o.screen > 0 ? suite.planners : std::vector<std::string>{o.planner};
@@ -317,7 +317,9 @@ int RunSimulate(const SimulateOptions& o) {
     throw CLI::ValidationError("--threads", "must be from 0 to " + std::to_string(input_limits::kMaxThreads) +
                                                 " (0: one per core)");
   }
-  if (!(o.time_scale >= 1.0 && o.time_scale <= 100.0)) throw CLI::ValidationError("--time-scale", "must be in [1, 100]");
+  if (!(o.time_scale >= 1.0 && o.time_scale <= input_limits::kMaxTimeScale)) {
+    throw CLI::ValidationError("--time-scale", "must be in [1, " + std::to_string(static_cast<int>(input_limits::kMaxTimeScale)) + "]");
+  }
   // Plausible arms. The scene itself refuses a mount too stiff for the simulation's
   // timestep at the plan's finger distance (exit 65; docs/simulation.md).
   if (!(o.mount_stiffness >= 100.0 && o.mount_stiffness <= 1.0e5))

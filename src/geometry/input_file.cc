@@ -39,8 +39,8 @@ const char* KindOf(mode_t mode) {
 
 [[noreturn]] void TooLarge(const std::string& path, std::uintmax_t size, std::uintmax_t max_bytes, const char* what,
                            bool at_least) {
-  ThrowInvalidData(path + ": file is " + (at_least ? "more than " : "") + std::to_string(size) + " bytes; " + what +
-                   " is at most " + std::to_string(max_bytes));
+  ThrowInvalidData(path + ": file is " + (at_least ? "more than " : "") + std::to_string(size) +
+                   " bytes, over the limit of " + std::to_string(max_bytes) + " bytes for " + what);
 }
 
 }  // namespace

@@ -12,8 +12,8 @@ namespace tippick {
 /// refused rather than waited on and a device is never read without end. Throws
 /// InputError(kUnreadable) "PATH: no such file", "PATH: is not a regular file (a
 /// directory)" (a FIFO, a device), "PATH: cannot open: WHY"; InputError(kInvalidData)
-/// "PATH: file is N bytes; WHAT is at most M" when it is larger, even if it grows
-/// while read. `what` names the kind of file ("a plan file").
+/// "PATH: file is N bytes, over the limit of M bytes for WHAT" when it is larger,
+/// even if it grows while read. `what` names the kind of file ("a plan file").
 std::string ReadInputFile(const std::string& path, std::uintmax_t max_bytes, const char* what);
 
 }  // namespace tippick

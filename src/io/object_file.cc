@@ -56,12 +56,12 @@ double UnitScale(const Field& field) {
 }
 
 // A mesh shape becomes the outline and CoM of its projection onto the plane of motion.
-MeshProjection ReadMeshShape(const Field& shape, const std::string& base_dir) {
+MeshProjection ReadMeshShape(const Field& shape, const std::string& base_dir, std::string& path) {
   shape.OnlyKeys({"mesh", "units", "plane", "up", "profile"});
   const Field mesh_field = shape.Child("mesh");
   const std::string relative = mesh_field.Text();
   if (relative.empty()) mesh_field.Fail("empty mesh path");
-  const std::string path = (fs::path(base_dir) / relative).string();
+  path = (fs::path(base_dir) / relative).string();
 
   ProjectionOptions options;
   if (shape.Has("units")) options.scale = UnitScale(shape.Child("units"));
@@ -153,12 +153,13 @@ ObjectModel ParseObject(const std::string& text, const std::string& name,
   Vec2 com = Vec2::Zero();
   ComSource com_source = ComSource::kAreaCentroid;
   bool com_known = false;
+  std::string mesh_file;
   Field outline_field = has_polygon ? shape.Child("polygon") : shape.Child("mesh");
   if (has_polygon) {
     shape.OnlyKeys({"polygon"});
     outline = ReadPolygonVertices(outline_field);
   } else {
-    const MeshProjection projection = ReadMeshShape(shape, base_dir);
+    const MeshProjection projection = ReadMeshShape(shape, base_dir, mesh_file);
     outline = projection.outline;
     if (projection.closed) {
       com = projection.com;
@@ -185,7 +186,7 @@ ObjectModel ParseObject(const std::string& text, const std::string& name,
   }
 
   ObjectModel model{top.Has("name") ? top.Child("name").Text() : FileStem(name), *polygon, mass, com,
-                    com_source, std::nullopt, std::nullopt, std::string(), std::nullopt};
+                    com_source, std::nullopt, std::nullopt, std::string(), std::nullopt, mesh_file};
 
   if (top.Has("friction")) {
     const Field friction = top.Child("friction");

@@ -26,10 +26,6 @@ YAML::Node ParseYamlText(const std::string& text, const std::string& name);
 /// data has fewer; an alias bomb has many more.
 inline constexpr std::size_t kMaxYamlNodes = 2'000'000;
 
-/// True when `text` is well-formed UTF-8 (no overlong forms, surrogates or code
-/// points above U+10FFFF).
-bool IsValidUtf8(const std::string& text);
-
 /// Runs parse(); whatever yaml-cpp or the standard library throws on hostile input
 /// becomes one InputError line "NAME: not a valid WHAT: ..."; our own InputErrors
 /// (which carry field names) pass through.

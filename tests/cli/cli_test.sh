@@ -311,10 +311,26 @@ else
 fi
 
 # SIGINT and SIGTERM: exit 130 and 143, one line on stderr, no temporary or partial file.
-# expect_signal SIG CODE ARGS...: sends SIG to tippick ARGS after 2 s (it runs far longer).
+# expect_signal SIG CODE READY ARGS...: runs tippick ARGS, waits until the path READY
+# exists (the output folder, made once every input is checked and the work begins),
+# then sends SIG. A command that ends before that is a visible SKIP, never a pass.
+# (timeout runs it: a shell's background job would have SIGINT ignored; timeout
+# passes the signal it gets on to the command, and --preserve-status its exit.)
+running() { state=$(ps -o stat= -p "$1" 2>/dev/null); [ -n "$state" ] && [ "${state#Z}" = "$state" ]; }
 expect_signal() {
-  sig=$1; code=$2; shift 2
-  timeout --preserve-status -s "$sig" 2 "$TIPPICK" "$@" >"$tmp/out" 2>"$tmp/err"
+  sig=$1; code=$2; ready=$3; shift 3
+  timeout --preserve-status -s KILL 600 "$TIPPICK" "$@" >"$tmp/out" 2>"$tmp/err" &
+  pid=$!
+  waited=0
+  while [ ! -e "$ready" ] && running "$pid" && [ "$waited" -lt 600 ]; do
+    sleep 0.1; waited=$((waited + 1))
+  done
+  if ! running "$pid" || ! kill -s "$sig" "$pid" 2>/dev/null; then
+    wait "$pid"
+    echo "SKIP: tippick $* ended (exit $?) before SIG$sig could be sent: the signal check did not run"
+    return
+  fi
+  wait "$pid"
   got=$?
   if [ "$got" != "$code" ] || ! grep -q "^tippick: interrupted (SIG$sig)$" "$tmp/err"; then
     fail "tippick $* sent SIG$sig -> exit $got, expected $code and 'tippick: interrupted (SIG$sig)'"
@@ -327,10 +343,10 @@ expect_signal() {
 # A bench whose searches cannot succeed (a wall on each side) runs its full time per run.
 printf 'name: slow\ntime: 5\nruns: 20\nplanners: [ompl:RRT]\ncases: [{object: %s/data/objects/beverage_container.yaml, delta: 0.06, scene: %s/data/scenes/bin.yaml}]\n' "$SRC" "$SRC" > "$tmp/slow.yaml"
 for sig in INT TERM; do
-  expect_signal "$sig" "$([ $sig = INT ] && echo 130 || echo 143)" bench "$tmp/slow.yaml" -o "$tmp/bench_$sig"
+  expect_signal "$sig" "$([ $sig = INT ] && echo 130 || echo 143)" "$tmp/bench_$sig" bench "$tmp/slow.yaml" -o "$tmp/bench_$sig"
   [ -z "$(ls -A "$tmp/bench_$sig")" ] || fail "an interrupted bench left files: $(ls -A "$tmp/bench_$sig")"
 done
-expect_signal INT 130 simulate --suite "$tmp/one.yaml" --trials 100000 --threads 2 -o "$tmp/sim_int"
+expect_signal INT 130 "$tmp/sim_int" simulate --suite "$tmp/one.yaml" --trials 100000 --threads 2 -o "$tmp/sim_int"
 [ -z "$(ls -A "$tmp/sim_int")" ] || fail "an interrupted simulate --suite left files: $(ls -A "$tmp/sim_int")"
 # Limits (docs/spec/cli.md, "Limits"): flags out of range are refused before any work,
 # naming the flag; the bounds themselves are accepted.

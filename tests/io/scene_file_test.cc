@@ -6,6 +6,7 @@
 
 #include "io/yaml_field.h"
 #include "tippick/errors.h"
+#include "tippick/planning/printable.h"
 
 namespace tippick {
 namespace {
@@ -147,18 +148,18 @@ TEST_CASE("scene limits, duplicate keys and bad text are refused naming the fiel
 }
 
 TEST_CASE("UTF-8 as the YAML readers check it: well-formed sequences only", "[scene][yaml]") {
-  CHECK(io::IsValidUtf8(""));
-  CHECK(io::IsValidUtf8("plain ASCII"));
-  CHECK(io::IsValidUtf8("\xc3\xa0 \xe2\x82\xac \xf0\x9f\x98\x80"));  // U+00E0, U+20AC, U+1F600
-  CHECK(io::IsValidUtf8("\xf4\x8f\xbf\xbf"));                        // U+10FFFF, the last code point
-  CHECK_FALSE(io::IsValidUtf8("\xff"));                                 // never a UTF-8 byte
-  CHECK_FALSE(io::IsValidUtf8("\x80"));                                 // a continuation byte alone
-  CHECK_FALSE(io::IsValidUtf8("\xc3"));                                 // truncated
-  CHECK_FALSE(io::IsValidUtf8("\xe2\x82"));                             // truncated
-  CHECK_FALSE(io::IsValidUtf8("\xc0\xaf"));                             // overlong '/'
-  CHECK_FALSE(io::IsValidUtf8("\xe0\x80\xaf"));                         // overlong '/'
-  CHECK_FALSE(io::IsValidUtf8("\xed\xa0\x80"));                         // a surrogate, U+D800
-  CHECK_FALSE(io::IsValidUtf8("\xf4\x90\x80\x80"));                     // U+110000
+  CHECK(tippick::IsValidUtf8(""));
+  CHECK(tippick::IsValidUtf8("plain ASCII"));
+  CHECK(tippick::IsValidUtf8("\xc3\xa0 \xe2\x82\xac \xf0\x9f\x98\x80"));  // U+00E0, U+20AC, U+1F600
+  CHECK(tippick::IsValidUtf8("\xf4\x8f\xbf\xbf"));                        // U+10FFFF, the last code point
+  CHECK_FALSE(tippick::IsValidUtf8("\xff"));                                 // never a UTF-8 byte
+  CHECK_FALSE(tippick::IsValidUtf8("\x80"));                                 // a continuation byte alone
+  CHECK_FALSE(tippick::IsValidUtf8("\xc3"));                                 // truncated
+  CHECK_FALSE(tippick::IsValidUtf8("\xe2\x82"));                             // truncated
+  CHECK_FALSE(tippick::IsValidUtf8("\xc0\xaf"));                             // overlong '/'
+  CHECK_FALSE(tippick::IsValidUtf8("\xe0\x80\xaf"));                         // overlong '/'
+  CHECK_FALSE(tippick::IsValidUtf8("\xed\xa0\x80"));                         // a surrogate, U+D800
+  CHECK_FALSE(tippick::IsValidUtf8("\xf4\x90\x80\x80"));                     // U+110000
 }
 
 TEST_CASE("an alias bomb is refused by the node count, not expanded", "[scene][yaml]") {

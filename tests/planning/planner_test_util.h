@@ -20,7 +20,7 @@ inline ObjectModel MakeObject(const std::string& name, std::vector<Vec2> polygon
   Polygon p(std::move(polygon));
   const Vec2 c = com ? *com : p.AreaCentroid();
   return ObjectModel{name, p, mass, c, com ? ComSource::kGiven : ComSource::kAreaCentroid,
-                     std::nullopt, std::nullopt, std::string(), std::nullopt};
+                     std::nullopt, std::nullopt, std::string(), std::nullopt, std::string()};
 }
 
 /// A pick problem with the usual friction (ground 0.9 rubber, fingers 0.5).

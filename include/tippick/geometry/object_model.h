@@ -26,6 +26,7 @@ struct ObjectModel {
   std::optional<double> mu_ground;       ///< object-ground friction, if the file gives it
   std::string ground_surface;            ///< surface name when the file names one
   std::optional<int> rest_edge;          ///< resting edge index at the start, if given
+  std::string mesh_file;                 ///< the mesh file the shape was read from; empty for a polygon
 };
 
 }  // namespace tippick

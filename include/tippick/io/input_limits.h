@@ -65,6 +65,11 @@ inline constexpr int kMaxTrials = tippick::kMaxTrials;
 /// m: `simulate --noise` com and finger at most this (monte_carlo.h says why).
 inline constexpr double kMaxNoiseOffset = tippick::kMaxNoiseOffset;
 
+/// `simulate --time-scale` in [1, kMaxTimeScale]: the replay steps 0.5 ms at a time,
+/// so a plan of limits::kTime's 600 s at 100 times slower is 1.2e8 steps, the most
+/// a replay may take (limits.h gives kTime by this bound).
+inline constexpr double kMaxTimeScale = 100.0;
+
 /// `simulate --threads` in [0, kMaxThreads] (0: one per core).
 inline constexpr int kMaxThreads = 256;
 

@@ -47,8 +47,8 @@ inline constexpr Range kFriction{0.0, 10.0, "", "a coefficient of real materials
 inline constexpr Range kGravity{0.1, 100.0, "m/s^2", "0.1 to 100 m/s^2"};
 
 /// Waypoint times, s from the start. The replay steps 0.5 ms at a time, up to 100
-/// times slower (--time-scale), so 600 s is at most 1.2e8 steps; the longest plan
-/// the planners make lasts ~86 s.
+/// times slower (input_limits::kMaxTimeScale, --time-scale), so 600 s is at most
+/// 1.2e8 steps; the longest plan the planners make lasts ~86 s.
 inline constexpr Range kTime{0.0, 600.0, "s", "a replay of at most 10 minutes"};
 
 /// The time a planner took, s: up to a day.
