@@ -252,10 +252,17 @@ int RunSuite(const SimulateOptions& o, const NoiseModel& noise, int trials) {
     ShowProgress("planned " + c.name, static_cast<int>(k) + 1, cases);
   }
   if (!batches.empty()) {
-    const std::vector<TrialsReport> reports =
-        RunTrialBatches(batches, o.threads, [&](int done, int total, std::size_t b) {
-          ShowProgress(rows[batch_row[b]].name, done, total);
-        });
+    std::vector<TrialsReport> reports;
+    try {
+      reports = RunTrialBatches(batches, o.threads, [&](int done, int total, std::size_t b) {
+        ShowProgress(rows[batch_row[b]].name, done, total);
+      });
+    } catch (const InputError& e) {
+      // A case's plan and the flags the replay refuses (a mount too stiff for its fingers):
+      // the library knows neither file.
+      ClearProgress();
+      throw InputError(e.kind(), o.suite + ": " + e.what());
+    }
     for (std::size_t b = 0; b < batches.size(); ++b) {
       SimulationRow& row = rows[batch_row[b]];
       row.trials = reports[b].trials;

@@ -18,7 +18,8 @@ namespace tippick {
 namespace {
 
 // Bytes of a trajectory file: the trajectory's cap of 10 million samples
-// (trajectory.cc) at the ~150 bytes of a row without an arm and ~250 with one.
+// (trajectory.cc) at up to ~180 bytes a row (~145 without an arm, ~160 with one, as
+// TrajectoryCsv writes them) is 1.8 GB; 3 GiB leaves room for a few more columns.
 // The file is held whole while it is parsed, and its samples take a third of it.
 constexpr std::uintmax_t kMaxTrajectoryBytes = std::uintmax_t{3} << 30;
 

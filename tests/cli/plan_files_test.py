@@ -130,7 +130,7 @@ def main():
 
     # plan refuses what a plan file could not hold, before planning.
     for args, word in ((["--delta", "2"], "--delta 2"), (["--delta", "0.06", "--finger-radius", "0"], "--finger-radius"),
-                       (["--delta", "0.06", "--mu-finger", "20"], "finger friction 20")):
+                       (["--delta", "0.06", "--mu-finger", "20"], "--mu-finger 20")):
         expect(65, [word, "plan file cannot hold"], "plan", OBJECT, *args)
 
     # Seeds: negative refused, the whole unsigned range accepted and read back.
