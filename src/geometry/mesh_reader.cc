@@ -3,16 +3,11 @@
 // every reader keeps on untrusted input are in mesh_text.h.
 
 #include <cctype>
-#include <cerrno>
 #include <cstdint>
-#include <cstdio>
 #include <exception>
-#include <filesystem>
-#include <memory>
 #include <new>
 #include <string>
 #include <string_view>
-#include <system_error>
 #include <vector>
 
 #include "geometry/input_file.h"
