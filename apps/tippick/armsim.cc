@@ -109,10 +109,6 @@ ArmSimOptions FromPlan(const ArmSimCliOptions& o, const DdArm& arm) {
 }
 
 int RunArmSim(const ArmSimCliOptions& o) {
-  RequireFileName(o.arm_path, "--arm");
-  RequireFileName(o.object_path, "--object");
-  RequireFileName(o.plan_path, "--plan");
-  RequireFileName(o.report_path, "--report");
   if (!o.plan_path) ThrowInvalidData("--plan: armsim needs a plan to set the scene up (the object at its first pose)");
   if (!(o.speed > 0.0 && o.speed <= 20.0)) ThrowInvalidData("--speed must be in (0, 20], got " + std::to_string(o.speed));
   RefuseOutputOverInput({{"--report", o.report_path.value_or("")}},
@@ -156,16 +152,16 @@ void RegisterArmSim(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<ArmSimCliOptions>();
   CLI::App* c = app.add_subcommand(
       "armsim", "Simulated arm: serve the motors' serial protocol (IQUART) on a pseudo-terminal, MuJoCo behind it");
-  c->add_option("--arm", o->arm_path, "arm file (YAML; default: the paper's arm, data/arms/dd_arm.yaml's model)");
+  c->add_option("--arm", o->arm_path, "arm file (YAML->check(FileName()); default: the paper's arm, data/arms/dd_arm.yaml's model)");
   c->add_option("--plan", o->plan_path, "plan file: the object starts at its first pose, the arm at its approach")
-      ->required();
-  c->add_option("--object", o->object_path, "object file: the true object, when it differs from the plan's model");
+      ->required()->check(FileName());
+  c->add_option("--object", o->object_path, "object file: the true object, when it differs from the plan's model")->check(FileName());
   CLI::Option* surface = c->add_option("--surface", o->surface, "ground surface name from data/surfaces.yaml");
   c->add_option("--mu-ground", o->mu_ground, "object-ground friction (default: the plan's)")->excludes(surface);
   c->add_option("--fault", o->fault, "line faults, comma-separated: drop:P, corrupt:P, delay:MS, silence-after:S");
   c->add_option("--seed", o->seed_text, "seed of the torque-estimate error and the faults (0 to 2^64 - 1)")
       ->transform(SeedValidator());
-  c->add_option("--report", o->report_path, "write the report (JSON) here when stopped (default: stdout)");
+  c->add_option("--report", o->report_path, "write the report (JSON) here when stopped (default: stdout)")->check(FileName());
   c->add_option("--speed", o->speed, "simulated seconds per second (default 1; up to 20, for tests)");
   c->callback([o, &exit_code] { exit_code = RunArmSim(*o); });
 }

@@ -5,7 +5,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <ostream>
-#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,6 +16,7 @@
 
 namespace tippick {
 struct BenchSuite;
+struct PlanningProblem;
 }
 
 namespace tippick::cli {
@@ -78,8 +78,10 @@ using NamedPath = std::pair<std::string, std::string>;
 /// any work, so that an input is never overwritten.
 void RefuseOutputOverInput(const std::vector<NamedPath>& outputs, const std::vector<NamedPath>& inputs);
 
-/// The files a suite reads: the suite file itself, each case's object and scene file.
-std::vector<NamedPath> SuiteInputs(const std::string& suite_path, const BenchSuite& suite);
+/// The files a suite reads: the suite file itself, each case's object and scene file,
+/// and the mesh file each case's object names (`problems`: LoadBenchCases of the suite).
+std::vector<NamedPath> SuiteInputs(const std::string& suite_path, const BenchSuite& suite,
+                                   const std::vector<PlanningProblem>& problems);
 
 /// Reads a plan file for replaying it (simulate, trajectory): a plan VerifyPlan
 /// rejects is refused (InputError kInvalidData, exit 65, the violation in the
@@ -94,10 +96,10 @@ Plan ReadPlanForReplay(const std::string& path, bool unverified, std::ostream& n
 /// leading zeros dropped (give it with ->transform, which may change the text).
 CLI::Validator SeedValidator();
 
-/// A file-name option given as '' is a usage error (it would otherwise be ignored).
-inline void RequireFileName(const std::optional<std::string>& value, const char* flag) {
-  if (value && value->empty()) throw CLI::ValidationError(flag, "needs a file name, got ''");
-}
+/// Checks a file or folder name given on the command line: '' is a usage error (the
+/// command would otherwise ignore the option, or report a file with no name). Give
+/// it with ->check on every option that names a file.
+CLI::Validator FileName();
 
 /// `value` with `digits` decimals (printf %.Nf), as the summaries print figures.
 inline std::string Fixed(double value, int digits) {

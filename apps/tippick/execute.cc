@@ -100,9 +100,6 @@ void WriteOutputs(const ExecuteOptions& o, const ExecutionRecord& record, const 
 }
 
 int RunExecute(ExecuteOptions o) {
-  RequireFileName(o.log_path, "--log");
-  RequireFileName(o.wire_log_path, "--wire-log");
-  RequireFileName(o.plot_path, "--plot");
   if (o.mode != "trajectory") {
     throw CLI::ValidationError("--mode", "'" + o.mode + "': this version executes in trajectory mode only");
   }
@@ -169,13 +166,13 @@ int RunExecute(ExecuteOptions o) {
 void RegisterExecute(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<ExecuteOptions>();
   CLI::App* c = app.add_subcommand("execute", "Run a plan on the direct-drive arm over its serial line (IQUART)");
-  c->add_option("PLAN", o->plan_path, "plan file (JSON), planned with --arm")->required();
-  c->add_option("--port", o->port, "serial device of the motors, e.g. /dev/ttyUSB0 or armsim's pty")->required();
-  c->add_option("--arm", o->arm_path, "arm file (YAML)")->required();
+  c->add_option("PLAN", o->plan_path, "plan file (JSON), planned with --arm")->required()->check(FileName());
+  c->add_option("--port", o->port, "serial device of the motors, e.g. /dev/ttyUSB0 or armsim's pty")->required()->check(FileName());
+  c->add_option("--arm", o->arm_path, "arm file (YAML)")->required()->check(FileName());
   c->add_option("--mode", o->mode, "trajectory: stream the timed plan as angle set points")->required();
-  c->add_option("--log", o->log_path, "write the run, one row per control tick (CSV)");
-  c->add_option("--wire-log", o->wire_log_path, "write every frame sent and received with its monotonic time (CSV)");
-  c->add_option("--plot", o->plot_path, "write angles and torques over time, states shaded (SVG)");
+  c->add_option("--log", o->log_path, "write the run, one row per control tick (CSV)")->check(FileName());
+  c->add_option("--wire-log", o->wire_log_path, "write every frame sent and received with its monotonic time (CSV)")->check(FileName());
+  c->add_option("--plot", o->plot_path, "write angles and torques over time, states shaded (SVG)")->check(FileName());
   c->add_flag("--dry-run", o->dry_run, "check and time the plan, write the predicted log and plot, send nothing");
   c->add_option("--rate", o->run.rate_hz, "set points per second (default 100)");
   c->add_option("--hold", o->run.hold_s, "hold the last set point this long before coasting, s (default 2)");

@@ -68,7 +68,10 @@ void CheckCoefficient(const std::optional<double>& mu, const char* flag) {
 
 // What the plan file will hold must be what its readers take (limits.h): refused
 // here, before planning, rather than written and then refused by every reader.
-void CheckFileLimits(const PlanningProblem& p, const std::string& object_path) {
+// `mu_ground_from`, `mu_finger_from`: where each coefficient came from (a flag or the
+// object file's field), for the message.
+void CheckFileLimits(const PlanningProblem& p, const std::string& object_path, const std::string& mu_ground_from,
+                     const std::string& mu_finger_from) {
   const auto check = [](double v, const limits::Range& r, const std::string& what) {
     if (!r.Contains(v)) {
       char range[192];
@@ -79,8 +82,8 @@ void CheckFileLimits(const PlanningProblem& p, const std::string& object_path) {
   };
   check(p.gripper.delta, limits::kDelta, "--delta");
   check(p.gripper.finger_radius, limits::kFingerRadius, "--finger-radius");
-  check(p.mu_ground, limits::kFriction, "ground friction");
-  check(p.mu_finger, limits::kFriction, "finger friction");
+  check(p.mu_ground, limits::kFriction, mu_ground_from);
+  check(p.mu_finger, limits::kFriction, mu_finger_from);
   check(p.object.mass, limits::kMass, object_path + ": mass");
   for (const Vec2& v : p.object.polygon.vertices()) {
     check(v.x(), limits::kCoordinate, object_path + ": polygon x");
@@ -131,8 +134,6 @@ int RunPlan(const PlanOptions& o) {
     throw CLI::ValidationError("--time", "must be a number of seconds in (0, " + Shown(input_limits::kMaxPlanTime) +
                                              "], got " + Shown(o.time_limit));
   }
-  RequireFileName(o.scene, "--scene");
-  RequireFileName(o.arm, "--arm");
   if (!o.delta) throw CLI::RequiredError("--delta");
   if (!(std::isfinite(*o.delta) && *o.delta > 0.0)) ThrowInvalidData("--delta must be a finite distance > 0 m");
   if (!(std::isfinite(o.finger_radius) && o.finger_radius >= 0.0)) {
@@ -153,6 +154,7 @@ int RunPlan(const PlanOptions& o) {
   }
   const SurfaceTable surfaces = BundledSurfaces();
   const ObjectModel object = ReadObjectFile(o.object_path, surfaces);
+  RefuseOutputOverInput({{"-o", o.output}, {"--svg", o.svg}}, {{"OBJECT's mesh", object.mesh_file}});
 
   PlanningProblem problem{object, GripperSpec{*o.delta, o.finger_radius}};
   if (o.max_grip_force) problem.gripper.max_grip_force = *o.max_grip_force;
@@ -169,7 +171,10 @@ int RunPlan(const PlanOptions& o) {
   }
   problem.rest_edge = o.rest_edge.value_or(object.rest_edge.value_or(-1));
   problem.task = o.place ? Task::kPlace : Task::kPick;
-  CheckFileLimits(problem, o.object_path);
+  const std::string from_file = o.object_path + ": friction.";
+  CheckFileLimits(problem, o.object_path,
+                  o.mu_ground ? "--mu-ground" : o.surface ? "--surface " + *o.surface : from_file + "ground",
+                  o.mu_finger ? "--mu-finger" : from_file + "finger");
   if (problem.rest_edge >= 0) {
     const std::vector<RestingEdge> resting = StableRestingEdges(object.polygon, object.com);
     std::string stable;
@@ -248,7 +253,7 @@ int RunPlan(const PlanOptions& o) {
 void RegisterPlan(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<PlanOptions>();
   CLI::App* c = app.add_subcommand("plan", "Plan a pick (default) or a place of an object");
-  c->add_option("OBJECT", o->object_path, "object file (YAML)");
+  c->add_option("OBJECT", o->object_path, "object file (YAML)")->check(FileName());
   c->add_option("--delta", o->delta, "finger distance, m");
   c->add_option("--mu-ground", o->mu_ground, "object-ground friction coefficient");
   c->add_option("--surface", o->surface, "ground surface name from data/surfaces.yaml");
@@ -273,10 +278,10 @@ void RegisterPlan(CLI::App& app, int& exit_code) {
   c->add_option("--time", o->time_limit, "planning time limit of an OMPL planner, s (default 10; the search stops at its first plan)");
   c->add_option("--seed", o->seed, "random seed of an OMPL planner (default 1); recorded for the deterministic analytic planner (default 0)")
       ->transform(SeedValidator());
-  c->add_option("-o,--output", o->output, "plan file to write (JSON)");
-  c->add_option("--svg", o->svg, "also write the plan's storyboard (SVG)");
-  c->add_option("--scene", o->scene, "scene file: obstacles and the start x (YAML)");
-  c->add_option("--arm", o->arm, "arm file: plan within its reach and joint limits (YAML; OMPL planners)");
+  c->add_option("-o,--output", o->output, "plan file to write (JSON)")->check(FileName());
+  c->add_option("--svg", o->svg, "also write the plan's storyboard (SVG)")->check(FileName());
+  c->add_option("--scene", o->scene, "scene file: obstacles and the start x (YAML)")->check(FileName());
+  c->add_option("--arm", o->arm, "arm file: plan within its reach and joint limits (YAML; OMPL planners)")->check(FileName());
   c->add_flag("--place", o->place, "plan a place instead of a pick");
   c->add_flag("--json", o->json, "print the summary as JSON");
   c->add_flag("--list-planners", o->list_planners, "print the accepted planner names and exit");

@@ -212,12 +212,12 @@ int RunSuite(const SimulateOptions& o, const NoiseModel& noise, int trials) {
     if (std::filesystem::exists(beside)) reference = beside.string();
   }
   const std::string base = o.output + "/" + suite.name + "_simulation";
-  std::vector<NamedPath> inputs = SuiteInputs(o.suite, suite);
-  inputs.push_back({"--paper", reference});
-  RefuseOutputOverInput({{"-o", base + ".csv"}, {"-o", base + ".md"}, {"-o", base + ".svg"}}, inputs);
   const std::vector<std::optional<PaperRow>> paper = PaperRows(suite, reference);
   // Every case's files are checked before anything is written or run.
   const std::vector<PlanningProblem> problems = LoadBenchCases(suite, BundledSurfaces());
+  std::vector<NamedPath> inputs = SuiteInputs(o.suite, suite, problems);
+  inputs.push_back({"--paper", reference});
+  RefuseOutputOverInput({{"-o", base + ".csv"}, {"-o", base + ".md"}, {"-o", base + ".svg"}}, inputs);
   MakeFolder(o.output);
   // Candidates: --planner alone, or with --screen every planner of the suite.
   const std::vector<std::string> planners = o.screen > 0 ? suite.planners : std::vector<std::string>{o.planner};
@@ -252,10 +252,17 @@ int RunSuite(const SimulateOptions& o, const NoiseModel& noise, int trials) {
     ShowProgress("planned " + c.name, static_cast<int>(k) + 1, cases);
   }
   if (!batches.empty()) {
-    const std::vector<TrialsReport> reports =
-        RunTrialBatches(batches, o.threads, [&](int done, int total, std::size_t b) {
-          ShowProgress(rows[batch_row[b]].name, done, total);
-        });
+    std::vector<TrialsReport> reports;
+    try {
+      reports = RunTrialBatches(batches, o.threads, [&](int done, int total, std::size_t b) {
+        ShowProgress(rows[batch_row[b]].name, done, total);
+      });
+    } catch (const InputError& e) {
+      // A case's plan and the flags the replay refuses (a mount too stiff for its fingers):
+      // the library knows neither file.
+      ClearProgress();
+      throw InputError(e.kind(), o.suite + ": " + e.what());
+    }
     for (std::size_t b = 0; b < batches.size(); ++b) {
       SimulationRow& row = rows[batch_row[b]];
       row.trials = reports[b].trials;
@@ -317,7 +324,9 @@ int RunSimulate(const SimulateOptions& o) {
     throw CLI::ValidationError("--threads", "must be from 0 to " + std::to_string(input_limits::kMaxThreads) +
                                                 " (0: one per core)");
   }
-  if (!(o.time_scale >= 1.0 && o.time_scale <= 100.0)) throw CLI::ValidationError("--time-scale", "must be in [1, 100]");
+  if (!(o.time_scale >= 1.0 && o.time_scale <= input_limits::kMaxTimeScale)) {
+    throw CLI::ValidationError("--time-scale", "must be in [1, " + std::to_string(static_cast<int>(input_limits::kMaxTimeScale)) + "]");
+  }
   // Plausible arms. The scene itself refuses a mount too stiff for the simulation's
   // timestep at the plan's finger distance (exit 65; docs/simulation.md).
   if (!(o.mount_stiffness >= 100.0 && o.mount_stiffness <= 1.0e5))
@@ -343,20 +352,21 @@ int RunSimulate(const SimulateOptions& o) {
 void RegisterSimulate(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<SimulateOptions>();
   CLI::App* c = app.add_subcommand("simulate", "Replay a plan in a physics engine (MuJoCo): success and why not");
-  c->add_option("PLAN", o->plan, "plan file (JSON)");
+  c->add_option("PLAN", o->plan, "plan file (JSON)")->check(FileName());
   c->add_option("--trajectory", o->trajectory,
                 "replay this trajectory of PLAN (tippick trajectory's CSV): the fingers follow its samples, the plan "
-                "gives the object and what is checked");
+                "gives the object and what is checked")
+      ->check(FileName());
   c->add_flag("--unverified", o->unverified,
               "replay a plan that tippick verify rejects by its waypoint rules (1-5, start, end), and say so; "
               "without it such a plan is refused (exit 65)");
   c->add_flag("--guarded", o->guarded,
               "run the reactive guards: a regrasp's landing waits until finger 2 presses, the lift's start until a "
               "listed finger touches (default: open loop, as an arm playing its trajectory)");
-  c->add_option("--suite", o->suite, "plan and simulate every case of a suite file instead (YAML)");
-  c->add_option("-o,--output", o->output, "with --suite: folder for SUITE_simulation.{csv,md,svg}");
+  c->add_option("--suite", o->suite, "plan and simulate every case of a suite file instead (YAML)")->check(FileName());
+  c->add_option("-o,--output", o->output, "with --suite: folder for SUITE_simulation.{csv,md,svg}")->check(FileName());
   c->add_option("--paper", o->reference,
-                "with --suite: the paper's results, one row per case (default SUITE_paper.csv beside the suite)");
+                "with --suite: the paper's results, one row per case (default SUITE_paper.csv beside the suite)")->check(FileName());
   c->add_option("--planner", o->planner, "with --suite: planner of the cases (default analytic)");
   c->add_option("--screen", o->screen,
                 "with --suite: plan with every planner of the suite and keep the plan that does best in a "

@@ -1,81 +1,12 @@
 #include "io/yaml_field.h"
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "tippick/errors.h"
+#include "tippick/planning/printable.h"
 
 namespace tippick::io {
-
-namespace fs = std::filesystem;
-
-std::string ReadSmallTextFile(const std::string& path, std::uintmax_t max_bytes, const char* what) {
-  std::error_code ec;
-  // One status (following links) says what the path is before anything opens it: a
-  // FIFO would block the open, a device never end.
-  const fs::file_status status = fs::status(path, ec);
-  switch (status.type()) {
-    case fs::file_type::regular:
-      break;
-    case fs::file_type::not_found:
-      ThrowUnreadable(path + ": no such file");
-    case fs::file_type::directory:
-      ThrowUnreadable(path + ": not a regular file (a directory)");
-    case fs::file_type::fifo:
-      ThrowUnreadable(path + ": not a regular file (a FIFO)");
-    case fs::file_type::character:
-    case fs::file_type::block:
-      ThrowUnreadable(path + ": not a regular file (a device)");
-    case fs::file_type::none:
-      ThrowUnreadable(path + ": cannot read: " + ec.message());
-    default:
-      ThrowUnreadable(path + ": not a regular file");
-  }
-  const std::uintmax_t size = fs::file_size(path, ec);
-  if (ec) ThrowUnreadable(path + ": cannot read: " + ec.message());
-  if (size > max_bytes) {
-    ThrowInvalidData(path + ": file is " + std::to_string(size) + " bytes; " + what + " is at most " +
-                     std::to_string(max_bytes));
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) ThrowUnreadable(path + ": cannot open for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) ThrowUnreadable(path + ": read error");
-  return text.str();
-}
-
-bool IsValidUtf8(const std::string& text) {
-  const auto* p = reinterpret_cast<const unsigned char*>(text.data());
-  const auto* end = p + text.size();
-  while (p < end) {
-    const unsigned c = *p;
-    int extra = 0;
-    unsigned code = 0, least = 0;
-    if (c < 0x80) {
-      ++p;
-      continue;
-    } else if ((c & 0xE0) == 0xC0) {
-      extra = 1, code = c & 0x1F, least = 0x80;
-    } else if ((c & 0xF0) == 0xE0) {
-      extra = 2, code = c & 0x0F, least = 0x800;
-    } else if ((c & 0xF8) == 0xF0) {
-      extra = 3, code = c & 0x07, least = 0x10000;
-    } else {
-      return false;
-    }
-    if (end - p <= extra) return false;
-    for (int k = 1; k <= extra; ++k) {
-      if ((p[k] & 0xC0) != 0x80) return false;
-      code = (code << 6) | (p[k] & 0x3F);
-    }
-    if (code < least || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return false;
-    p += extra + 1;
-  }
-  return true;
-}
 
 namespace {
 

@@ -16,11 +16,6 @@
 
 namespace tippick::io {
 
-/// Whole text of a regular file of at most max_bytes; kUnreadable when it is missing,
-/// not a regular file (a directory, FIFO or device) or cannot be read, kInvalidData
-/// when it is too large. `what` names the kind of file in messages.
-std::string ReadSmallTextFile(const std::string& path, std::uintmax_t max_bytes, const char* what);
-
 /// Parses YAML text; syntax errors become InputError with the line. The document is
 /// then walked once: a mapping with a key twice (yaml-cpp would keep one silently), a
 /// scalar that is not valid UTF-8, or more than kMaxYamlNodes nodes (aliases
@@ -30,10 +25,6 @@ YAML::Node ParseYamlText(const std::string& text, const std::string& name);
 /// Nodes a document may hold, counting each use of an alias: a 4 MB file of plain
 /// data has fewer; an alias bomb has many more.
 inline constexpr std::size_t kMaxYamlNodes = 2'000'000;
-
-/// True when `text` is well-formed UTF-8 (no overlong forms, surrogates or code
-/// points above U+10FFFF).
-bool IsValidUtf8(const std::string& text);
 
 /// Runs parse(); whatever yaml-cpp or the standard library throws on hostile input
 /// becomes one InputError line "NAME: not a valid WHAT: ..."; our own InputErrors
