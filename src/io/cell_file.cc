@@ -8,6 +8,7 @@
 #include <limits>
 #include <sstream>
 
+#include "geometry/input_file.h"
 #include "io/yaml_field.h"
 #include "tippick/errors.h"
 #include "tippick/io/input_limits.h"
@@ -115,7 +116,7 @@ RobotCell ParseCellYaml(const std::string& text, const std::string& name) {
 }
 
 RobotCell ReadCellFile(const std::string& path) {
-  return ParseCellYaml(io::ReadSmallTextFile(path, kMaxCellBytes, "a cell file"), path);
+  return ParseCellYaml(ReadInputFile(path, kMaxCellBytes, "a cell file"), path);
 }
 
 }  // namespace tippick
