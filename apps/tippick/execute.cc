@@ -100,6 +100,15 @@ void WriteOutputs(const ExecuteOptions& o, const ExecutionRecord& record, const 
 }
 
 int RunExecute(ExecuteOptions o) {
+  if (!(o.run.rate_hz >= 1.0 && o.run.rate_hz <= 1000.0)) {
+    ThrowInvalidData("--rate must be from 1 to 1000 set points per second, got " + std::to_string(o.run.rate_hz));
+  }
+  if (!(o.run.hold_s >= 0.0 && o.run.hold_s <= 600.0)) {
+    ThrowInvalidData("--hold must be from 0 to 600 s, got " + std::to_string(o.run.hold_s));
+  }
+  if (!(o.run.speed > 0.0 && o.run.speed <= 20.0)) {
+    ThrowInvalidData("--speed must be in (0, 20], got " + std::to_string(o.run.speed));
+  }
   if (o.mode != "trajectory") {
     throw CLI::ValidationError("--mode", "'" + o.mode + "': this version executes in trajectory mode only");
   }

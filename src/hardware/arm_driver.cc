@@ -206,7 +206,7 @@ void ArmDriver::SendSettings() {
   settings_sent_ = clock_();
 }
 
-double ArmDriver::Tagged(int k, double value) {
+double ArmDriver::Tagged(int k, double value, const JointLimits& joint) {
   const float f = static_cast<float>(value);
   if (f != repeat_base_[k]) {
     repeat_base_[k] = f;
@@ -214,8 +214,11 @@ double ArmDriver::Tagged(int k, double value) {
     return f;
   }
   repeats_[k] = (repeats_[k] + 1) % static_cast<int>(kSentHistory);
+  // Towards the middle of the joint's range, so a set point at a limit stays inside it.
+  const float inward = value <= 0.5 * (joint.min + joint.max) ? std::numeric_limits<float>::infinity()
+                                                                : -std::numeric_limits<float>::infinity();
   float tagged = f;
-  for (int i = 0; i < repeats_[k]; ++i) tagged = std::nextafter(tagged, std::numeric_limits<float>::infinity());
+  for (int i = 0; i < repeats_[k]; ++i) tagged = std::nextafter(tagged, inward);
   return tagged;
 }
 
@@ -266,8 +269,8 @@ ArmState ArmDriver::Command(const Vec2& q_setpoint) {
   }
   try {
     if (clock_() - settings_sent_ >= kSettingsRefreshS) SendSettings();
-    s1.value = Tagged(0, s1.value);
-    s2.value = Tagged(1, s2.value);
+    s1.value = Tagged(0, s1.value, limits_.theta1);
+    s2.value = Tagged(1, s2.value, limits_.theta2);
     bus_.SetAngle(modules_.m1, s1.value);
     bus_.SetAngle(modules_.m2, s2.value);
     const double sent_at = clock_();

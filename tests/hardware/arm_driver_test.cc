@@ -130,20 +130,27 @@ TEST_CASE(
   CHECK(clamped_on_the_way);
   CHECK(state.q[0] == Approx(kPi).margin(1e-3));
   CHECK(state.q[1] == Approx(-kPi).margin(1e-3));
-  CHECK(state.q_sent[0] == kPi);
-  CHECK(state.q_sent[1] == -kPi);
+  // At the limits, inside them: a repeated set point is moved inwards by float ulps (the
+  // set-point echo's tag), at most 255 of them.
+  CHECK(state.q_sent[0] <= kPi);
+  CHECK(state.q_sent[0] == Approx(kPi).margin(1e-4));
+  CHECK(state.q_sent[1] >= -kPi);
+  CHECK(state.q_sent[1] == Approx(-kPi).margin(1e-4));
+  const double window = ArmDriver::kWindowShare * limits.torque_limit;
   for (const fake::Motor& m : arm.motors) {
-    // The window was hit (the arm accelerated at the limit) and never exceeded; the
+    // The window was hit (the arm accelerated at its edge) and never exceeded; the
     // margin is the float rounding of the angles on the wire.
-    CHECK(m.worst_torque_at_set > 0.99 * limits.torque_limit);
-    CHECK(m.worst_torque_at_set <= limits.torque_limit + 1e-5);
+    CHECK(m.worst_torque_at_set > 0.99 * window);
+    CHECK(m.worst_torque_at_set <= window + 1e-5);
   }
   // The sensed torques are the motors' own, as last replied.
   CHECK(state.torque[0] == Approx(arm.motors[0].Torque()).margin(1e-6));
   // Within the range and the window the set point goes out as asked.
   state = driver.Command(Vec2(kPi - 0.1, -kPi + 0.05));
   CHECK(!state.clamped);
-  CHECK(state.q_sent == Vec2(kPi - 0.1, -kPi + 0.05));
+  // As sent on the wire: single-precision floats.
+  CHECK(state.q_sent[0] == static_cast<float>(kPi - 0.1));
+  CHECK(state.q_sent[1] == static_cast<float>(-kPi + 0.05));
 }
 
 TEST_CASE("arm driver: commanding every controller_timeout / 2 keeps the motors from coasting",

@@ -103,7 +103,7 @@ TEST_CASE("motor bus: the event log's lines say what their raw frames hold", "[h
       CHECK(f[6].empty());
     }
   }
-  CHECK(tx == 3 + 1 + 1 + 3 + 1 + 3);
+  CHECK(tx == 3 + 1 + 1 + 4 + 1 + 4);  // a state request is four gets (ArmDriver reads ctrl_angle back)
   CHECK(rx == 3);
   CHECK(bad == 1);
 }

@@ -32,7 +32,7 @@
 ///   are stale: the set points are held where they were (no command moves on a stale
 ///   angle) and, late for reply_timeout_s on end, the driver coasts and throws
 ///   DeviceError(kNotResponding). So that the echo names one command, a set point sent
-///   again is moved by one float ulp per repeat (at most kSentHistory - 1 ulps, 3e-5 rad at
+///   again is moved towards the middle of its joint's range by one float ulp per repeat (at most kSentHistory - 1 ulps, 3e-5 rad at
 ///   pi), which no encoder resolves.
 /// - Settings: Start() repeats the gains and the timeout with every request until a
 ///   complete state arrives, and Command() sends them again every kSettingsRefreshS, so a
@@ -152,7 +152,7 @@ class ArmDriver {
   void RequestBoth();
   void SendSettings();
   void UpdateLatency();
-  double Tagged(int k, double value);
+  double Tagged(int k, double value, const JointLimits& joint);
   bool Complete() const;
   void TakeState();
   void Await(double cycle_end);
