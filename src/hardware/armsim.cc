@@ -36,7 +36,7 @@ double FaultNumber(const std::string& text, const std::string& flag, const std::
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used != text.size() || !std::isfinite(v) || v < lo || v > hi) {
+  if (text.empty() || used != text.size() || !std::isfinite(v) || v < lo || v > hi) {
     std::ostringstream m;
     m << flag << ": " << kind << ": '" << text << "' is not a number in [" << lo << ", " << hi << "]";
     ThrowInvalidData(m.str());
