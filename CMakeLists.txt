@@ -275,6 +275,7 @@ if(TIPPICK_BUILD_TESTS)
     tests/hardware/simulated_motor_test.cc
     tests/hardware/armsim_test.cc
     tests/hardware/trajectory_execution_test.cc
+    tests/hardware/execution_plot_test.cc
   )
   target_link_libraries(tippick_tests PRIVATE tippick Catch2::Catch2 CGAL::CGAL)
   # The tests reach the library's private headers (src/) as Box2D's tests do.

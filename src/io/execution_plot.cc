@@ -6,6 +6,7 @@
 #include <functional>
 #include <map>
 #include <sstream>
+#include <vector>
 
 #include "io/xml_text.h"
 
@@ -21,6 +22,7 @@ constexpr double kPanel = 260.0;   // height of each of the two panels
 constexpr double kGap = 50.0;      // between the panels (the upper one's time axis)
 constexpr double kBottom = 45.0;   // the lower time axis
 constexpr int kMaxPoints = 4000;   // per polyline: longer records are thinned evenly
+constexpr int kMaxTicks = 30;      // per axis: TickStep gives about 10
 constexpr const char* kFont = "DejaVu Sans, Helvetica, Arial, sans-serif";
 
 // The states' shading; a state not listed is grey.
@@ -52,6 +54,20 @@ double TickStep(double range, int count) {
   for (double m : {1.0, 2.0, 5.0})
     if (m * power >= raw) return m * power;
   return 10.0 * power;
+}
+
+// The whole multiples of `step` in [lo, hi], at most kMaxTicks of them; none when the
+// range or the step is not finite or the step is too small to move a value on.
+std::vector<double> Ticks(double lo, double hi, double step) {
+  std::vector<double> ticks;
+  if (!std::isfinite(lo) || !std::isfinite(hi) || !std::isfinite(step) || !(step > 0.0)) return ticks;
+  const double first = std::ceil(lo / step);
+  for (int i = 0; i < kMaxTicks; ++i) {
+    const double v = (first + i) * step;
+    if (v > hi + 1e-12 || (!ticks.empty() && v <= ticks.back())) break;
+    ticks.push_back(v);
+  }
+  return ticks;
 }
 
 // [lo, hi] of the values `get` gives, widened by 8 % and to at least `min_half` about its middle.
@@ -100,13 +116,12 @@ void Frame(std::ostringstream& svg, const Axis& x, const Axis& y, const std::str
   svg << "<rect x=\"" << Num(x.p0) << "\" y=\"" << Num(y.p1) << "\" width=\"" << Num(x.p1 - x.p0) << "\" height=\""
       << Num(y.p0 - y.p1) << "\" fill=\"none\" stroke=\"#333\"/>\n";
   const double ystep = TickStep(y.hi - y.lo, 6);
-  for (double v = std::ceil(y.lo / ystep) * ystep; v <= y.hi + 1e-12; v += ystep) {
+  for (const double v : Ticks(y.lo, y.hi, ystep)) {
     svg << "<line x1=\"" << Num(x.p0 - 4) << "\" y1=\"" << Num(y(v)) << "\" x2=\"" << Num(x.p0) << "\" y2=\"" << Num(y(v))
         << "\" stroke=\"#333\"/><text x=\"" << Num(x.p0 - 7) << "\" y=\"" << Num(y(v) + 4)
         << "\" text-anchor=\"end\">" << Num(std::abs(v) < 1e-9 ? 0.0 : v) << "</text>\n";
   }
-  const double xstep = TickStep(x.hi - x.lo, 10);
-  for (double v = 0.0; v <= x.hi + 1e-12; v += xstep)
+  for (const double v : Ticks(0.0, x.hi, TickStep(x.hi - x.lo, 10)))
     svg << "<line x1=\"" << Num(x(v)) << "\" y1=\"" << Num(y.p0) << "\" x2=\"" << Num(x(v)) << "\" y2=\"" << Num(y.p0 + 4)
         << "\" stroke=\"#333\"/><text x=\"" << Num(x(v)) << "\" y=\"" << Num(y.p0 + 17) << "\" text-anchor=\"middle\">"
         << Num(v) << "</text>\n";
@@ -129,7 +144,10 @@ void Legend(std::ostringstream& svg, double x, double y, const std::vector<std::
 
 std::string ExecutionPlotSvg(const ExecutionRecord& r, const std::string& title) {
   const double height = kTop + 2 * kPanel + kGap + kBottom;
-  const double t_end = r.samples.empty() ? 1.0 : std::max(r.samples.back().t, 1e-3);
+  // The time axis ends at the latest finite time (samples at a non-finite one are drawn at an end).
+  double t_end = r.samples.empty() ? 1.0 : 1e-3;
+  for (const ExecutionSample& s : r.samples)
+    if (std::isfinite(s.t)) t_end = std::max(t_end, s.t);
   const Axis x{0.0, t_end, kLeft, kWidth - kRight};
   const auto [alo, ahi] = Range(r, [](const ExecutionSample& s) {
     return std::vector<double>{s.q_set.x(), s.q_set.y(), s.q_measured.x(), s.q_measured.y()};
