@@ -131,11 +131,13 @@ void Frame(std::ostringstream& svg, const Axis& x, const Axis& y, const std::str
 
 void Legend(std::ostringstream& svg, double x, double y, const std::vector<std::pair<std::string, std::string>>& items) {
   for (std::size_t i = 0; i < items.size(); ++i) {
-    const bool dashed = items[i].first.find("set") != std::string::npos || items[i].first.find("pred") != std::string::npos ||
-                        items[i].first.find("limit") != std::string::npos;
+    // The line styles of the plot: set points and predictions dashed, the limit dotted.
+    const bool limit = items[i].first.find("limit") != std::string::npos;
+    const bool dashed = items[i].first.find("set") != std::string::npos || items[i].first.find("pred") != std::string::npos;
+    const char* dash = limit ? " stroke-dasharray=\"2 3\"" : dashed ? " stroke-dasharray=\"6 4\"" : "";
     const double yy = y + 18.0 * static_cast<double>(i);
     svg << "<line x1=\"" << Num(x) << "\" y1=\"" << Num(yy) << "\" x2=\"" << Num(x + 24) << "\" y2=\"" << Num(yy)
-        << "\" stroke=\"" << items[i].second << "\" stroke-width=\"1.6\"" << (dashed ? " stroke-dasharray=\"6 4\"" : "")
+        << "\" stroke=\"" << items[i].second << "\" stroke-width=\"1.6\"" << dash
         << "/><text x=\"" << Num(x + 30) << "\" y=\"" << Num(yy + 4) << "\">" << items[i].first << "</text>\n";
   }
 }
