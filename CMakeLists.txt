@@ -180,7 +180,7 @@ foreach(module ${TIPPICK_MODULES})
 endforeach()
 
 if(TIPPICK_FUZZ)
-  foreach(harness fuzz_mesh fuzz_object fuzz_plan fuzz_scene fuzz_arm fuzz_cell fuzz_suite)
+  foreach(harness fuzz_mesh fuzz_object fuzz_plan fuzz_scene fuzz_arm fuzz_cell fuzz_suite fuzz_iquart)
     add_executable(${harness} tests/fuzz/${harness}.cc)
     target_link_libraries(${harness} PRIVATE tippick)
     target_compile_definitions(${harness} PRIVATE

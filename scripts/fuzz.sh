@@ -2,7 +2,7 @@
 # Builds the libFuzzer harnesses with clang (build-fuzz/) and runs each for a bounded
 # time on a copy of its seed corpus in tests/fuzz/corpus/. Fails on any crash, leak,
 # sanitizer report or timeout. Usage: scripts/fuzz.sh [SECONDS_PER_HARNESS] (default 30:
-# seven harnesses, under four minutes of CI)
+# eight harnesses, under five minutes of CI)
 set -eu
 cd "$(dirname "$0")/.."
 SECONDS_PER=${1:-30}
@@ -10,7 +10,7 @@ FUZZ_DIR=${TIPPICK_FUZZ_BUILD_DIR:-build-fuzz}
 cmake -S . -B "$FUZZ_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTIPPICK_FUZZ=ON \
   -DCMAKE_CXX_COMPILER=clang++-14 >/dev/null
 cmake --build "$FUZZ_DIR" -j2
-for harness in fuzz_mesh fuzz_object fuzz_plan fuzz_scene fuzz_arm fuzz_cell fuzz_suite; do
+for harness in fuzz_mesh fuzz_object fuzz_plan fuzz_scene fuzz_arm fuzz_cell fuzz_suite fuzz_iquart; do
   corpus=$(mktemp -d)
   seeds="tests/fuzz/corpus/${harness#fuzz_}"
   cp -r "$seeds"/. "$corpus"/

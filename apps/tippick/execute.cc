@@ -1,6 +1,7 @@
 // `tippick execute`: run a plan on the direct-drive arm over its serial line.
 
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -163,6 +164,8 @@ int RunExecute(ExecuteOptions o) {
   if (record.outcome == ExecutionOutcome::kDone) {
     std::cout << o.plan_path << ": done: " << record.samples.size() << " set points over "
               << Fixed(record.samples.empty() ? 0.0 : record.samples.back().t, 3) << " s; motors coasted\n";
+  } else if (record.outcome == ExecutionOutcome::kInterrupted) {
+    std::cerr << "tippick: interrupted (" << (stop.load() == SIGTERM ? "SIGTERM" : "SIGINT") << "); motors coasted\n";
   } else {
     std::cerr << "tippick: error: " << o.port << ": " << ToString(record.outcome) << ": "
               << PrintableText(record.reason) << "; motors coasted\n";

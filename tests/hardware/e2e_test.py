@@ -10,7 +10,8 @@ Usage: e2e_test.py TIPPICK SOURCE_DIR WORK_DIR
    modules when execute ended.
 2. An IQUART client written from the public protocol (iquart_probe.py, no shared code)
    gets valid replies from armsim.
-3. Faults: silence-after stops execute within 3 s with exit 69 and coast sent;
+3. SIGINT mid-motion: coast, exit 130 within 3 s, the log written.
+4. Faults: silence-after stops execute within 3 s with exit 69 and coast sent;
    corrupt and drop either complete or stop safely (exit 0, 1 or 69, coast sent, within
    the torque limit).
 """
@@ -117,6 +118,24 @@ def fault_cases(tippick, arm, work, plan):
         check(all(report["coast_received"]), "%s: coast reached both modules" % fault)
 
 
+def signal_case(tippick, arm, work, plan):
+    """SIGINT to execute mid-motion: coast, exit 130, the log written."""
+    sim = ArmSim(tippick, plan, arm, os.path.join(work, "sigint.report.json"))
+    log = os.path.join(work, "sigint.csv")
+    run = subprocess.Popen([tippick, "execute", plan, "--port", sim.pty, "--arm", arm, "--mode", "trajectory",
+                            "--log", log], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    time.sleep(2.0)
+    sent = time.monotonic()
+    run.send_signal(signal.SIGINT)
+    _, err = run.communicate(timeout=30)
+    took = time.monotonic() - sent
+    report = sim.stop()
+    check(run.returncode == 130, "SIGINT: execute exits 130 (%d): %s" % (run.returncode, err.strip()[-120:]))
+    check(took < 3.0, "SIGINT: stopped %.2f s after the signal (< 3 s)" % took)
+    check(all(report["coast_received"]), "SIGINT: coast reached both modules")
+    check(os.path.exists(log) and last_sample_time(log) > 1.0, "SIGINT: the log of the run so far is written")
+
+
 def main():
     tippick, source, work = sys.argv[1:4]
     os.makedirs(work, exist_ok=True)
@@ -130,6 +149,7 @@ def main():
     first = next(iter(plans.values()))
     probe_case(tippick, source, arm, work, first)
     fault_cases(tippick, arm, work, first)
+    signal_case(tippick, arm, work, first)
     print("%d failure(s)" % len(failures))
     return 1 if failures else 0
 
