@@ -23,7 +23,10 @@ import sys
 import time
 
 TORQUE_LIMIT = 0.5  # N m, data/arms/dd_arm.yaml
-OBJECTS = [("cylinder", 0.0505), ("metal_bar", 0.0255), ("oil_can", 0.0605), ("pencil_case", 0.0405)]
+# Bundled Table I objects, and a test object the planners were never tuned on.
+OBJECTS = [("data/objects/cylinder.yaml", 0.0505), ("data/objects/metal_bar.yaml", 0.0255),
+           ("data/objects/oil_can.yaml", 0.0605), ("data/objects/pencil_case.yaml", 0.0405),
+           ("tests/data/objects/u_shape.yaml", 0.04)]
 failures = []
 
 
@@ -69,9 +72,10 @@ def last_sample_time(log):
     return float(rows[-1].split(",")[0]) if len(rows) > 1 else 0.0
 
 
-def plan_object(tippick, source, work, name, delta):
+def plan_object(tippick, source, work, path, delta):
+    name = os.path.splitext(os.path.basename(path))[0]
     plan = os.path.join(work, name + ".json")
-    run = subprocess.run([tippick, "plan", os.path.join(source, "data/objects", name + ".yaml"), "--delta",
+    run = subprocess.run([tippick, "plan", os.path.join(source, path), "--delta",
                           str(delta), "--surface", "rubber", "--arm", os.path.join(source, "data/arms/dd_arm.yaml"),
                           "--planner", "ompl:RRT", "--seed", "1", "-o", plan], capture_output=True, text=True)
     check(run.returncode == 0, "plan %s with the arm: %s" % (name, run.stdout.strip()[-120:]))
@@ -141,10 +145,10 @@ def main():
     os.makedirs(work, exist_ok=True)
     arm = os.path.join(source, "data/arms/dd_arm.yaml")
     plans = {}
-    for name, delta in OBJECTS:
-        plan = plan_object(tippick, source, work, name, delta)
+    for path, delta in OBJECTS:
+        plan = plan_object(tippick, source, work, path, delta)
         if plan:
-            plans[name] = plan
+            plans[os.path.splitext(os.path.basename(path))[0]] = plan
     lift_cases(tippick, arm, work, plans)
     first = next(iter(plans.values()))
     probe_case(tippick, source, arm, work, first)
