@@ -136,6 +136,7 @@ tippick_module(hardware
   src/hardware/armsim.cc
   src/hardware/trajectory_execution.cc
   src/hardware/execution.cc
+  src/hardware/reactive_machine.cc
 )
 target_link_libraries(tippick_hardware PUBLIC Eigen3::Eigen)
 tippick_module(io
@@ -278,6 +279,7 @@ if(TIPPICK_BUILD_TESTS)
     tests/hardware/armsim_test.cc
     tests/hardware/trajectory_execution_test.cc
     tests/hardware/execution_plot_test.cc
+    tests/hardware/reactive_machine_test.cc
   )
   target_link_libraries(tippick_tests PRIVATE tippick Catch2::Catch2 CGAL::CGAL)
   # The tests reach the library's private headers (src/) as Box2D's tests do.
