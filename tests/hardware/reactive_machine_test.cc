@@ -14,8 +14,8 @@ namespace {
 // not from the machine: a phase meant to hold a guard sits 10 % past its threshold even
 // at the noise's worst, a phase meant not to hold it 10 % short of it.
 constexpr double kRateHz = 100.0;
-constexpr double kNoise = 0.2;        // the paper's torque estimate error
-constexpr double kTauNoLoad = 0.05;   // tau_M, N m
+constexpr double kNoise = 0.2;       // the paper's torque estimate error
+constexpr double kTauNoLoad = 0.05;  // tau_M, N m
 constexpr double kMargin = 0.1;
 
 const GuardSet kPaper = PaperGuards();
@@ -97,7 +97,8 @@ const Phase kSecondFinger{50, 0.0, 0.0, 0.05, Above(kPaper.a_tau_m2)};
 const Phase kComOverPivot{50, 0.0, 0.4, SumBelow(kPaper.b0_load) - Below(kPaper.c0_tau_m2) * 0.8,
                           Below(kPaper.c0_tau_m2) * 0.8};
 const Phase kRegraspDone{50, 0.4, 0.4, 0.05, Above(kPaper.c0_tau_m2)};
-const Phase kWeightOnFingers{50, 0.4, 1.0, SumAbove(kPaper.b1_load) / 2, SumAbove(kPaper.b1_load) / 2};
+const Phase kWeightOnFingers{50, 0.4, 1.0, SumAbove(kPaper.b1_load) / 2,
+                             SumAbove(kPaper.b1_load) / 2};
 const Phase kLiftHeld{300, 1.0, 1.2, SumAbove(kPaper.b1_load) / 2, SumAbove(kPaper.b1_load) / 2};
 const Phase kLiftFails{50, 1.0, 1.0, 0.1, Below(kPaper.d0_tau_m2)};
 const Phase kRetryContact{50, 1.0, 1.0, 0.05, Above(kPaper.a_tau_m2)};
@@ -114,7 +115,8 @@ int FirstAfter(const Trace& trace, int from, double seconds) {
   return i;
 }
 
-TEST_CASE("reactive machine: the phase values hold or miss each guard at any +/-20 % error", "[reactive]") {
+TEST_CASE("reactive machine: the phase values hold or miss each guard at any +/-20 % error",
+          "[reactive]") {
   // The construction above, checked against the guard table at the noise's two ends.
   for (double f : {1.0 - kNoise, 1.0 + kNoise}) {
     CHECK(kOneFinger.tau2 * f < kPaper.a_tau_m2);
@@ -130,12 +132,14 @@ TEST_CASE("reactive machine: the phase values hold or miss each guard at any +/-
   }
 }
 
-TEST_CASE("reactive machine: a noisy pick walks Regrasp CCW, Tip, Regrasp CW, Tip, Lift and is done",
-          "[reactive]") {
+TEST_CASE(
+    "reactive machine: a noisy pick walks Regrasp CCW, Tip, Regrasp CW, Tip, Lift and is done",
+    "[reactive]") {
   const ReactiveOptions options = Options();
   for (unsigned seed = 1; seed <= 20; ++seed) {
     const Trace trace =
-        Build({kOneFinger, kSecondFinger, kComOverPivot, kRegraspDone, kWeightOnFingers, kLiftHeld}, kNoise, seed);
+        Build({kOneFinger, kSecondFinger, kComOverPivot, kRegraspDone, kWeightOnFingers, kLiftHeld},
+              kNoise, seed);
     ReactiveMachine machine(ReactiveTask::kPicking, kPaper, options);
     CHECK(machine.state() == ReactiveState::kRegraspCcw);
     CHECK(machine.motion().kind == MotionKind::kRegrasp);
@@ -180,12 +184,14 @@ TEST_CASE("reactive machine: each state asks for its motion primitive", "[reacti
   CHECK(pick.MotionFor(ReactiveState::kFailed).kind == MotionKind::kCoast);
 }
 
-TEST_CASE("reactive machine: a failed lift (D0) re-enters Regrasp CCW and A1 resumes the tip", "[reactive]") {
+TEST_CASE("reactive machine: a failed lift (D0) re-enters Regrasp CCW and A1 resumes the tip",
+          "[reactive]") {
   const ReactiveOptions options = Options();
   for (unsigned seed = 1; seed <= 20; ++seed) {
-    const Trace trace = Build({kOneFinger, kSecondFinger, kComOverPivot, kRegraspDone, kWeightOnFingers, kLiftFails,
-                               kRetryContact, kWeightOnFingers, kLiftHeld},
-                              kNoise, seed);
+    const Trace trace =
+        Build({kOneFinger, kSecondFinger, kComOverPivot, kRegraspDone, kWeightOnFingers, kLiftFails,
+               kRetryContact, kWeightOnFingers, kLiftHeld},
+              kNoise, seed);
     ReactiveMachine machine(ReactiveTask::kPicking, kPaper, options);
     const std::vector<Change> changes = Run(machine, trace);
     const int lift = FiresAt(trace, 7, options);
@@ -202,12 +208,14 @@ TEST_CASE("reactive machine: a failed lift (D0) re-enters Regrasp CCW and A1 res
   }
 }
 
-TEST_CASE("reactive machine: D0 once more than max_retries allows ends kFailed, coasting", "[reactive]") {
+TEST_CASE("reactive machine: D0 once more than max_retries allows ends kFailed, coasting",
+          "[reactive]") {
   ReactiveOptions options = Options();
   options.max_retries = 1;
-  const Trace trace = Build({kOneFinger, kSecondFinger, kComOverPivot, kRegraspDone, kWeightOnFingers, kLiftFails,
-                             kRetryContact, kWeightOnFingers, kLiftFails},
-                            kNoise, 7);
+  const Trace trace =
+      Build({kOneFinger, kSecondFinger, kComOverPivot, kRegraspDone, kWeightOnFingers, kLiftFails,
+             kRetryContact, kWeightOnFingers, kLiftFails},
+            kNoise, 7);
   ReactiveMachine machine(ReactiveTask::kPicking, kPaper, options);
   const std::vector<Change> changes = Run(machine, trace);
   REQUIRE(!changes.empty());
@@ -218,7 +226,8 @@ TEST_CASE("reactive machine: D0 once more than max_retries allows ends kFailed, 
 }
 
 // Placing (Fig. 8, the pick reversed): Touchdown, Tip CW, Regrasp CCW, Tip CW, Regrasp CW.
-const Phase kHeldLowering{50, 1.0, 0.9, SumAbove(kPaper.touchdown_load) / 2, SumAbove(kPaper.touchdown_load) / 2};
+const Phase kHeldLowering{50, 1.0, 0.9, SumAbove(kPaper.touchdown_load) / 2,
+                          SumAbove(kPaper.touchdown_load) / 2};
 const Phase kTouchedDown{50, 0.9, 0.9, 0.15, 0.15};
 const Phase kPlaceComOverPivot{50, 0.9, 0.5, kComOverPivot.tau1, kComOverPivot.tau2};
 const Phase kPlaceRegraspDone{50, 0.5, 0.5, 0.05, Above(kPaper.c0_tau_m2)};
@@ -226,8 +235,10 @@ const Phase kTipBack{50, 0.5, 0.1, 0.05, Above(kPaper.c0_tau_m2)};
 const Phase kFlat{50, 0.0, 0.0, 0.05, Above(kPaper.c0_tau_m2)};
 const Phase kReleased{50, 0.0, 0.0, 0.03, Below(kPaper.d0_tau_m2)};
 
-TEST_CASE("reactive machine: a noisy place walks Touchdown, Tip, Regrasp CCW, Tip, Regrasp CW and is done",
-          "[reactive]") {
+TEST_CASE(
+    "reactive machine: a noisy place walks Touchdown, Tip, Regrasp CCW, Tip, Regrasp CW and is "
+    "done",
+    "[reactive]") {
   for (double f : {1.0 - kNoise, 1.0 + kNoise}) {
     CHECK((kHeldLowering.tau1 + kHeldLowering.tau2) * f - kTauNoLoad > kPaper.touchdown_load);
     CHECK((kTouchedDown.tau1 + kTouchedDown.tau2) * f - kTauNoLoad < kPaper.touchdown_load);
@@ -236,9 +247,9 @@ TEST_CASE("reactive machine: a noisy place walks Touchdown, Tip, Regrasp CCW, Ti
   }
   const ReactiveOptions options = Options();
   for (unsigned seed = 1; seed <= 20; ++seed) {
-    const Trace trace =
-        Build({kHeldLowering, kTouchedDown, kPlaceComOverPivot, kPlaceRegraspDone, kTipBack, kFlat, kReleased},
-              kNoise, seed);
+    const Trace trace = Build({kHeldLowering, kTouchedDown, kPlaceComOverPivot, kPlaceRegraspDone,
+                               kTipBack, kFlat, kReleased},
+                              kNoise, seed);
     ReactiveMachine machine(ReactiveTask::kPlacing, kPaper, options);
     CHECK(machine.state() == ReactiveState::kTouchdown);
     const std::vector<Change> changes = Run(machine, trace);
@@ -251,7 +262,8 @@ TEST_CASE("reactive machine: a noisy place walks Touchdown, Tip, Regrasp CCW, Ti
   }
 }
 
-TEST_CASE("reactive machine: a guard that never fires ends kTimedOut with coast, per state", "[reactive]") {
+TEST_CASE("reactive machine: a guard that never fires ends kTimedOut with coast, per state",
+          "[reactive]") {
   const ReactiveOptions options = Options();
   SECTION("Regrasp CCW, the second finger never touches") {
     const Trace trace = Build({{1200, 0.0, 0.0, 0.02, Below(kPaper.a_tau_m2)}}, kNoise, 3);
@@ -264,7 +276,8 @@ TEST_CASE("reactive machine: a guard that never fires ends kTimedOut with coast,
     CHECK(machine.motion().omega_m2 == 0.0);
   }
   SECTION("Tip, the CoM never comes above the pivot: timed from the state's entry") {
-    const Trace trace = Build({kOneFinger, kSecondFinger, {2000, 0.0, 1.0, 0.05, Above(kPaper.a_tau_m2)}}, kNoise, 4);
+    const Trace trace = Build(
+        {kOneFinger, kSecondFinger, {2000, 0.0, 1.0, 0.05, Above(kPaper.a_tau_m2)}}, kNoise, 4);
     ReactiveMachine machine(ReactiveTask::kPicking, kPaper, options);
     const std::vector<Change> changes = Run(machine, trace);
     const int tip = FiresAt(trace, 1, options);
@@ -274,7 +287,8 @@ TEST_CASE("reactive machine: a guard that never fires ends kTimedOut with coast,
     CHECK(machine.motion().kind == MotionKind::kCoast);
   }
   SECTION("Touchdown never detected") {
-    const Trace trace = Build({{1200, 1.0, 0.5, kHeldLowering.tau1, kHeldLowering.tau2}}, kNoise, 5);
+    const Trace trace =
+        Build({{1200, 1.0, 0.5, kHeldLowering.tau1, kHeldLowering.tau2}}, kNoise, 5);
     ReactiveMachine machine(ReactiveTask::kPlacing, kPaper, options);
     const std::vector<Change> changes = Run(machine, trace);
     const int expected = FirstAfter(trace, 0, options.timeouts.touchdown_s);
@@ -283,7 +297,8 @@ TEST_CASE("reactive machine: a guard that never fires ends kTimedOut with coast,
   }
 }
 
-TEST_CASE("reactive machine: a spike shorter than the debounce does not switch state", "[reactive]") {
+TEST_CASE("reactive machine: a spike shorter than the debounce does not switch state",
+          "[reactive]") {
   const ReactiveOptions options = Options();
   REQUIRE(options.debounce_samples == 3);
   for (int spike = 1; spike <= 3; ++spike) {
@@ -315,10 +330,12 @@ ReactiveStep Probe(ReactiveTask task, const std::vector<Phase>& prefix, Reactive
   return step;
 }
 
-TEST_CASE("reactive machine: each guard fires just past its threshold and not just short of it", "[reactive]") {
+TEST_CASE("reactive machine: each guard fires just past its threshold and not just short of it",
+          "[reactive]") {
   constexpr double eps = 1e-9;
   const int n = Options().debounce_samples;
-  const double mid = 0.5 * (kPaper.b0_load + kPaper.b1_load) + kTauNoLoad;  // a load no Tip guard sees
+  const double mid =
+      0.5 * (kPaper.b0_load + kPaper.b1_load) + kTauNoLoad;  // a load no Tip guard sees
   struct Case {
     const char* name;
     ReactiveTask task;
@@ -331,46 +348,127 @@ TEST_CASE("reactive machine: each guard fires just past its threshold and not ju
   const double a = kPaper.a_tau_m2, tol = kPaper.theta_m1_zero_tolerance;
   const std::vector<Phase> to_tip{kOneFinger, kSecondFinger};
   const std::vector<Phase> to_cw{kOneFinger, kSecondFinger, kComOverPivot};
-  const std::vector<Phase> to_lift{kOneFinger, kSecondFinger, kComOverPivot, kRegraspDone, kWeightOnFingers};
+  const std::vector<Phase> to_lift{kOneFinger, kSecondFinger, kComOverPivot, kRegraspDone,
+                                   kWeightOnFingers};
   const std::vector<Phase> to_place_tip{kHeldLowering, kTouchedDown};
   const std::vector<Phase> to_place_ccw{kHeldLowering, kTouchedDown, kPlaceComOverPivot};
-  const std::vector<Phase> to_place_tip2{kHeldLowering, kTouchedDown, kPlaceComOverPivot, kPlaceRegraspDone};
-  const std::vector<Phase> to_release{kHeldLowering, kTouchedDown, kPlaceComOverPivot, kPlaceRegraspDone, kFlat};
+  const std::vector<Phase> to_place_tip2{kHeldLowering, kTouchedDown, kPlaceComOverPivot,
+                                         kPlaceRegraspDone};
+  const std::vector<Phase> to_release{kHeldLowering, kTouchedDown, kPlaceComOverPivot,
+                                      kPlaceRegraspDone, kFlat};
   const std::vector<Case> cases = {
-      {"A0 tau_M2", ReactiveTask::kPicking, {}, ReactiveState::kRegraspCcw, {0, 0.0, 0, 0.02, a - eps},
-       {0, 0.0, 0, 0.02, a + eps}, ReactiveGuard::kA0, true},
-      {"A0 theta_M1 = 0", ReactiveTask::kPicking, {}, ReactiveState::kRegraspCcw, {0, tol - eps, 0, 0.02, 0.2},
-       {0, tol + eps, 0, 0.02, 0.2}, ReactiveGuard::kA0, false},
-      {"A1 tau_M2", ReactiveTask::kPicking, {}, ReactiveState::kRegraspCcw, {0, 0.5, 0, 0.02, a - eps},
-       {0, 0.5, 0, 0.02, a + eps}, ReactiveGuard::kA1, true},
-      {"A1 theta_M1 > 0", ReactiveTask::kPicking, {}, ReactiveState::kRegraspCcw, {0, tol - eps, 0, 0.02, 0.2},
-       {0, tol + eps, 0, 0.02, 0.2}, ReactiveGuard::kA1, true},
-      {"B0", ReactiveTask::kPicking, to_tip, ReactiveState::kTip,
-       {0, 0.2, 0, 0.0, kPaper.b0_load + kTauNoLoad - eps}, {0, 0.2, 0, 0.0, kPaper.b0_load + kTauNoLoad + eps},
-       ReactiveGuard::kB0, false},
-      {"B1 load", ReactiveTask::kPicking, to_tip, ReactiveState::kTip,
+      {"A0 tau_M2",
+       ReactiveTask::kPicking,
+       {},
+       ReactiveState::kRegraspCcw,
+       {0, 0.0, 0, 0.02, a - eps},
+       {0, 0.0, 0, 0.02, a + eps},
+       ReactiveGuard::kA0,
+       true},
+      {"A0 theta_M1 = 0",
+       ReactiveTask::kPicking,
+       {},
+       ReactiveState::kRegraspCcw,
+       {0, tol - eps, 0, 0.02, 0.2},
+       {0, tol + eps, 0, 0.02, 0.2},
+       ReactiveGuard::kA0,
+       false},
+      {"A1 tau_M2",
+       ReactiveTask::kPicking,
+       {},
+       ReactiveState::kRegraspCcw,
+       {0, 0.5, 0, 0.02, a - eps},
+       {0, 0.5, 0, 0.02, a + eps},
+       ReactiveGuard::kA1,
+       true},
+      {"A1 theta_M1 > 0",
+       ReactiveTask::kPicking,
+       {},
+       ReactiveState::kRegraspCcw,
+       {0, tol - eps, 0, 0.02, 0.2},
+       {0, tol + eps, 0, 0.02, 0.2},
+       ReactiveGuard::kA1,
+       true},
+      {"B0",
+       ReactiveTask::kPicking,
+       to_tip,
+       ReactiveState::kTip,
+       {0, 0.2, 0, 0.0, kPaper.b0_load + kTauNoLoad - eps},
+       {0, 0.2, 0, 0.0, kPaper.b0_load + kTauNoLoad + eps},
+       ReactiveGuard::kB0,
+       false},
+      {"B1 load",
+       ReactiveTask::kPicking,
+       to_tip,
+       ReactiveState::kTip,
        {0, 1.0, 0, 0.2, kPaper.b1_load + kTauNoLoad - 0.2 - eps},
-       {0, 1.0, 0, 0.2, kPaper.b1_load + kTauNoLoad - 0.2 + eps}, ReactiveGuard::kB1, true},
-      {"B1 theta_M1 < pi/2", ReactiveTask::kPicking, to_tip, ReactiveState::kTip,
-       {0, kPaper.b1_theta_m1_max - eps, 0, 0.3, 0.3}, {0, kPaper.b1_theta_m1_max + eps, 0, 0.3, 0.3},
-       ReactiveGuard::kB1, false},
-      {"C0", ReactiveTask::kPicking, to_cw, ReactiveState::kRegraspCw, {0, 0.4, 0, mid - kPaper.c0_tau_m2, kPaper.c0_tau_m2 - eps},
-       {0, 0.4, 0, mid - kPaper.c0_tau_m2, kPaper.c0_tau_m2 + eps}, ReactiveGuard::kC0, true},
-      {"D0", ReactiveTask::kPicking, to_lift, ReactiveState::kLift, {0, 1.0, 0, 0.1, kPaper.d0_tau_m2 - eps},
-       {0, 1.0, 0, 0.1, kPaper.d0_tau_m2 + eps}, ReactiveGuard::kD0, false},
-      {"D0 touchdown", ReactiveTask::kPlacing, {}, ReactiveState::kTouchdown,
+       {0, 1.0, 0, 0.2, kPaper.b1_load + kTauNoLoad - 0.2 + eps},
+       ReactiveGuard::kB1,
+       true},
+      {"B1 theta_M1 < pi/2",
+       ReactiveTask::kPicking,
+       to_tip,
+       ReactiveState::kTip,
+       {0, kPaper.b1_theta_m1_max - eps, 0, 0.3, 0.3},
+       {0, kPaper.b1_theta_m1_max + eps, 0, 0.3, 0.3},
+       ReactiveGuard::kB1,
+       false},
+      {"C0",
+       ReactiveTask::kPicking,
+       to_cw,
+       ReactiveState::kRegraspCw,
+       {0, 0.4, 0, mid - kPaper.c0_tau_m2, kPaper.c0_tau_m2 - eps},
+       {0, 0.4, 0, mid - kPaper.c0_tau_m2, kPaper.c0_tau_m2 + eps},
+       ReactiveGuard::kC0,
+       true},
+      {"D0",
+       ReactiveTask::kPicking,
+       to_lift,
+       ReactiveState::kLift,
+       {0, 1.0, 0, 0.1, kPaper.d0_tau_m2 - eps},
+       {0, 1.0, 0, 0.1, kPaper.d0_tau_m2 + eps},
+       ReactiveGuard::kD0,
+       false},
+      {"D0 touchdown",
+       ReactiveTask::kPlacing,
+       {},
+       ReactiveState::kTouchdown,
        {0, 1.0, 0, 0.3, kPaper.touchdown_load + kTauNoLoad - 0.3 - eps},
-       {0, 1.0, 0, 0.3, kPaper.touchdown_load + kTauNoLoad - 0.3 + eps}, ReactiveGuard::kTouchdown, false},
-      {"placing B0", ReactiveTask::kPlacing, to_place_tip, ReactiveState::kTip,
-       {0, 0.7, 0, 0.0, kPaper.b0_load + kTauNoLoad - eps}, {0, 0.7, 0, 0.0, kPaper.b0_load + kTauNoLoad + eps},
-       ReactiveGuard::kB0, false},
-      {"placing C0", ReactiveTask::kPlacing, to_place_ccw, ReactiveState::kRegraspCcw,
-       {0, 0.5, 0, 0.05, kPaper.c0_tau_m2 - eps}, {0, 0.5, 0, 0.05, kPaper.c0_tau_m2 + eps}, ReactiveGuard::kC0, true},
-      {"placing flat", ReactiveTask::kPlacing, to_place_tip2, ReactiveState::kTip, {0, tol - eps, 0, 0.05, 0.2},
-       {0, tol + eps, 0, 0.05, 0.2}, ReactiveGuard::kFlat, false},
-      {"placing released", ReactiveTask::kPlacing, to_release, ReactiveState::kRegraspCw,
-       {0, 0.0, 0, 0.03, kPaper.d0_tau_m2 - eps}, {0, 0.0, 0, 0.03, kPaper.d0_tau_m2 + eps},
-       ReactiveGuard::kReleased, false},
+       {0, 1.0, 0, 0.3, kPaper.touchdown_load + kTauNoLoad - 0.3 + eps},
+       ReactiveGuard::kTouchdown,
+       false},
+      {"placing B0",
+       ReactiveTask::kPlacing,
+       to_place_tip,
+       ReactiveState::kTip,
+       {0, 0.7, 0, 0.0, kPaper.b0_load + kTauNoLoad - eps},
+       {0, 0.7, 0, 0.0, kPaper.b0_load + kTauNoLoad + eps},
+       ReactiveGuard::kB0,
+       false},
+      {"placing C0",
+       ReactiveTask::kPlacing,
+       to_place_ccw,
+       ReactiveState::kRegraspCcw,
+       {0, 0.5, 0, 0.05, kPaper.c0_tau_m2 - eps},
+       {0, 0.5, 0, 0.05, kPaper.c0_tau_m2 + eps},
+       ReactiveGuard::kC0,
+       true},
+      {"placing flat",
+       ReactiveTask::kPlacing,
+       to_place_tip2,
+       ReactiveState::kTip,
+       {0, tol - eps, 0, 0.05, 0.2},
+       {0, tol + eps, 0, 0.05, 0.2},
+       ReactiveGuard::kFlat,
+       false},
+      {"placing released",
+       ReactiveTask::kPlacing,
+       to_release,
+       ReactiveState::kRegraspCw,
+       {0, 0.0, 0, 0.03, kPaper.d0_tau_m2 - eps},
+       {0, 0.0, 0, 0.03, kPaper.d0_tau_m2 + eps},
+       ReactiveGuard::kReleased,
+       false},
   };
   for (const Case& c : cases) {
     INFO(c.name);
@@ -381,11 +479,13 @@ TEST_CASE("reactive machine: each guard fires just past its threshold and not ju
     CHECK(holds.fired == c.fires);
     CHECK(misses.fired != c.fires);
     // One sample fewer than the debounce is not enough even on the firing side.
-    CHECK(Probe(c.task, c.prefix, c.fires_above ? c.above : c.below, n - 1, c.before).fired == ReactiveGuard::kNone);
+    CHECK(Probe(c.task, c.prefix, c.fires_above ? c.above : c.below, n - 1, c.before).fired ==
+          ReactiveGuard::kNone);
   }
 }
 
-TEST_CASE("reactive machine: refuses options it cannot run and time running backwards", "[reactive]") {
+TEST_CASE("reactive machine: refuses options it cannot run and time running backwards",
+          "[reactive]") {
   ReactiveOptions bad = Options();
   bad.debounce_samples = 0;
   CHECK_THROWS_AS(ReactiveMachine(ReactiveTask::kPicking, kPaper, bad), std::invalid_argument);

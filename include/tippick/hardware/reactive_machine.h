@@ -6,19 +6,23 @@
 
 #include <vector>
 
+#include "tippick/types.h"
+
 namespace tippick {
 
-/// The guards' thresholds, N m and rad (the paper's table; docs/hardware.md, "Reactive state machine").
+/// The guards' thresholds, N m and rad (docs/hardware.md, "Reactive state machine").
 struct GuardSet {
-  double a_tau_m2 = 0.12;               ///< A0, A1: tau_M2 above this (the second finger touches)
-  double theta_m1_zero = 0.0;           ///< rad: the M1 angle the paper calls 0 (where picking starts)
-  double theta_m1_zero_tolerance = 0.02;///< rad: |theta_M1 - theta_m1_zero| below this is "= 0" (A0), above it "> 0" (A1)
-  double b0_load = 0.04;                ///< B0: tau_M1 + tau_M2 - tau_M below this (CoM above the pivot)
-  double b1_load = 0.35;                ///< B1: tau_M1 + tau_M2 - tau_M above this ...
-  double b1_theta_m1_max = 1.5707963267948966;  ///< ... and theta_M1 - theta_m1_zero below this, rad (pi/2)
-  double c0_tau_m2 = 0.085;             ///< C0: tau_M2 above this (the regrasp is done)
-  double d0_tau_m2 = 0.06;              ///< D0: tau_M2 below this in Lift (the lift failed); in placing, the released finger
-  double touchdown_load = 0.57;         ///< D0 (placing): tau_M1 + tau_M2 - tau_M below this (touchdown)
+  double a_tau_m2 = 0.12;      ///< A0, A1: tau_M2 above this (the second finger touches)
+  double theta_m1_zero = 0.0;  ///< rad: the M1 angle the paper calls 0 (where picking starts)
+  /// rad: |theta_M1 - theta_m1_zero| within this is "= 0" (A0), above it "> 0" (A1)
+  double theta_m1_zero_tolerance = 0.02;
+  double b0_load = 0.04;  ///< B0: tau_M1 + tau_M2 - tau_M below this (CoM above the pivot)
+  double b1_load = 0.35;  ///< B1: tau_M1 + tau_M2 - tau_M above this ...
+  double b1_theta_m1_max = kPi / 2;  ///< ... and theta_M1 - theta_m1_zero below this, rad
+  double c0_tau_m2 = 0.085;          ///< C0: tau_M2 above this (the regrasp is done)
+  /// D0: tau_M2 below this in Lift (the lift failed); placing: the finger has let go
+  double d0_tau_m2 = 0.06;
+  double touchdown_load = 0.57;  ///< placing's D0: tau_M1 + tau_M2 - tau_M below this
 };
 
 /// The paper's hand-found thresholds (Sec. V-B), with theta_M1 "= 0" read as within 0.02 rad.
@@ -73,17 +77,20 @@ struct ReactiveTimeouts {
   double tip_s = 15.0;
   double regrasp_cw_s = 10.0;
   double touchdown_s = 10.0;
-  double lift_hold_s = 2.0;  ///< Lift without D0 this long is a successful pick (kDone), not a timeout
+  /// Lift without D0 this long is a successful pick (kDone), not a timeout
+  double lift_hold_s = 2.0;
 };
 
 /// Everything but the thresholds.
 struct ReactiveOptions {
-  double tau_no_load = 0.0;    ///< tau_M: the sum of both motors' no-load torques, N m, measured before contact
-  int debounce_samples = 3;    ///< a guard fires after holding on this many consecutive samples (30 ms at 100 Hz)
-  int max_retries = 3;         ///< picking: D0 this many times re-enters Regrasp CCW; once more is kFailed
-  double regrasp_rate = 0.3;   ///< rad/s of M2 in a regrasp
-  double tip_rate = 0.2;       ///< rad/s of both motors in a tip
-  double lift_rate = 0.2;      ///< rad/s of M1 in a lift (touchdown: the opposite sign)
+  /// tau_M: the sum of both motors' no-load torques, N m, measured before contact
+  double tau_no_load = 0.0;
+  /// a guard fires after holding on this many consecutive samples (30 ms at 100 Hz)
+  int debounce_samples = 3;
+  int max_retries = 3;  ///< picking: D0 this many times re-enters Regrasp CCW; once more is kFailed
+  double regrasp_rate = 0.3;  ///< rad/s of M2 in a regrasp
+  double tip_rate = 0.2;      ///< rad/s of both motors in a tip
+  double lift_rate = 0.2;     ///< rad/s of M1 in a lift (touchdown: the opposite sign)
   ReactiveTimeouts timeouts;
 };
 
@@ -99,7 +106,7 @@ struct ReactiveSample {
 /// What one sample did.
 struct ReactiveStep {
   ReactiveState state = ReactiveState::kRegraspCcw;  ///< the state after the sample
-  ReactiveGuard fired = ReactiveGuard::kNone;                        ///< the guard that changed the state, kNone if it did not
+  ReactiveGuard fired = ReactiveGuard::kNone;        ///< what changed the state; kNone if nothing
   MotionPrimitive motion;                            ///< what `state` asks of the arm
 };
 
