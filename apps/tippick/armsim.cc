@@ -4,7 +4,6 @@
 
 #include <unistd.h>
 
-#include <cmath>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -22,9 +21,6 @@
 
 namespace tippick::cli {
 namespace {
-
-// m: the radius of armsim's fingers (see FingerOffsets).
-constexpr double kArmSimFingerRadius = 0.001;
 
 struct ArmSimCliOptions {
   std::optional<std::string> arm_path;
@@ -48,63 +44,20 @@ DdArm LoadArm(const ArmSimCliOptions& o) {
   return arm;
 }
 
-// The plans' fingers are points on the contacts; a finger of radius r fixed on the
-// end-effector must have its centre r off the contact, along the face's outward
-// normal. Each finger's offset is taken, in frame E, at the first waypoint where it
-// touches; it stays right through tips (object and end-effector turn together) and
-// is off by r times the angle a regrasp rolls the face under a finger, which the thin
-// fingers (kArmSimFingerRadius) keep below a millimetre.
-std::array<Vec2, 2> FingerOffsets(const Plan& plan, double radius) {
-  std::array<Vec2, 2> offsets{Vec2::Zero(), Vec2::Zero()};
-  for (int i = 0; i < 2; ++i) {
-    const Body finger = i == 0 ? Body::kFinger1 : Body::kFinger2;
-    for (const Waypoint& w : plan.waypoints) {
-      const PlanContact* c = FindContact(w, finger);
-      if (!c) continue;
-      const Vec2 d = w.fingers[1] - w.fingers[0];
-      const double phi = std::atan2(d.y(), d.x());
-      const Vec2 out_W = -radius * c->normal;
-      offsets[static_cast<std::size_t>(i)] = Vec2(std::cos(phi) * out_W.x() + std::sin(phi) * out_W.y(),
-                                                  -std::sin(phi) * out_W.x() + std::cos(phi) * out_W.y());
-      break;
-    }
-  }
-  return offsets;
-}
-
 // The scene of a plan: the object at the plan's first pose (the object file's true
 // object when one is given), the arm where the trajectory starts.
 ArmSimOptions FromPlan(const ArmSimCliOptions& o, const DdArm& arm) {
   const Plan plan = ReadPlanForReplay(*o.plan_path, false, std::cout);
   if (plan.status != PlanStatus::kSolved) ThrowInvalidData(*o.plan_path + ": status: the plan is not solved");
-  PlanTrajectory timed;
-  try {
-    timed = TimePlan(plan, EndEffectorLimits{}, arm);
-  } catch (const InputError& e) {
-    throw InputError(e.kind(), *o.plan_path + ": " + e.what());
-  }
+  const PlanTrajectory timed = TimePlanOfFile(plan, *o.plan_path, EndEffectorLimits{}, arm);
   if (!timed.ok) ThrowInvalidData(*o.plan_path + ": the arm cannot execute the plan: " + timed.reason);
-  ArmSimOptions s;
-  s.scene.object.polygon = plan.polygon;
-  s.scene.object.com = plan.com;
-  s.scene.object.mass = plan.mass;
-  s.scene.object.pose = plan.waypoints.front().object_pose;
-  s.scene.mu_ground = plan.mu_ground;
-  s.scene.mu_finger = plan.mu_finger;
-  s.scene.finger_radius = kArmSimFingerRadius;
+  ArmSimOptions s = ArmSimOfPlan(plan, timed, arm);
   if (o.object_path) {
     const ObjectModel object = ReadObjectFile(*o.object_path, BundledSurfaces());
     s.scene.object.polygon = object.polygon.vertices();
     s.scene.object.com = object.com;
     s.scene.object.mass = object.mass;
   }
-  ArmSpec spec;
-  spec.arm = timed.arm;
-  spec.delta = plan.delta;
-  spec.q0 = timed.trajectory.Position(0.0);
-  spec.finger_offset_E = FingerOffsets(plan, kArmSimFingerRadius);
-  s.scene.arm = spec;
-  s.scene.fingers.clear();
   return s;
 }
 
@@ -116,18 +69,12 @@ int RunArmSim(const ArmSimCliOptions& o) {
                          {"--plan", o.plan_path.value_or("")}});
   const DdArm arm = LoadArm(o);
   ArmSimOptions options = FromPlan(o, arm);
+  CheckCoefficient(o.mu_ground, "--mu-ground");
   if (o.mu_ground) {
     options.scene.mu_ground = *o.mu_ground;
   } else if (o.surface) {
-    const SurfaceTable surfaces = BundledSurfaces();
-    const auto it = surfaces.find(*o.surface);
-    if (it == surfaces.end()) ThrowInvalidData("--surface: unknown surface '" + *o.surface + "'");
-    options.scene.mu_ground = it->second;
+    options.scene.mu_ground = SurfaceFriction(BundledSurfaces(), *o.surface);
   }
-  options.hull = options.scene.object.polygon;
-  options.module_ids = {arm.motors.m1_module, arm.motors.m2_module};
-  options.torque_limit = arm.motors.torque_limit;
-  options.torque_error = arm.motors.torque_error;
   options.speed = o.speed;
   options.seed = std::stoull(o.seed_text);
   options.faults = ParseArmSimFaults(o.fault, "--fault");

@@ -11,8 +11,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include "tippick/io/object_file.h"
 #include "tippick/planning/defaults.h"
 #include "tippick/planning/plan.h"
+#include "tippick/trajectory/trajectory.h"
 
 namespace tippick {
 struct BenchSuite;
@@ -90,6 +92,19 @@ std::vector<NamedPath> SuiteInputs(const std::string& suite_path, const BenchSui
 /// range or whose steps do not fit (rules "plan", "steps") is refused still. A plan
 /// that is not solved is returned unchecked: the caller says it has no motion.
 Plan ReadPlanForReplay(const std::string& path, bool unverified, std::ostream& note);
+
+/// A friction coefficient given by `flag` (when given): finite and >= 0, else
+/// InputError (exit 65) naming the flag.
+void CheckCoefficient(const std::optional<double>& mu, const char* flag);
+
+/// The ground friction of `--surface NAME` (data/surfaces.yaml); an unknown name is
+/// InputError (exit 65) naming the flag.
+double SurfaceFriction(const SurfaceTable& surfaces, const std::string& name);
+
+/// TimePlan of a plan read from `path`: a malformed plan's InputError gets the file's
+/// name in front (the library does not know the file; the user needs it).
+PlanTrajectory TimePlanOfFile(const Plan& plan, const std::string& path, const EndEffectorLimits& limits,
+                              const std::optional<DdArm>& arm);
 
 /// `--seed S`: an integer from 0 to 2^64 - 1. CLI11 would wrap "-1" into an unsigned
 /// type, read "010" as octal and saturate past 2^64 - 1: this passes decimal digits only,

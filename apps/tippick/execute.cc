@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <csignal>
-#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -38,12 +37,6 @@ struct ExecuteOptions {
   TrajectoryExecutionOptions run;
 };
 
-std::string Fixed(double value, int digits) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
-  return buffer;
-}
-
 // The driver as the execution sees it.
 class DriverServo : public JointServo {
  public:
@@ -64,24 +57,6 @@ class DriverServo : public JointServo {
   }
   ArmDriver& driver_;
 };
-
-// The predicted motion alone, as a run that follows it exactly would log it.
-ExecutionRecord DryRun(const PlanTrajectory& timed, const TrajectoryExecutionOptions& o) {
-  ExecutionRecord record;
-  record.torque_limit = o.torque_limit;
-  const double duration = timed.trajectory.duration();
-  for (double t : SampleTimes(duration, o.rate_hz)) {
-    ExecutionSample s;
-    s.t = t;
-    s.q_set = s.q_measured = timed.trajectory.Position(t);
-    s.omega_measured = timed.trajectory.Velocity(t);
-    s.tau_predicted = s.tau_measured = TorqueAt(timed, t);
-    s.step = StepAt(timed, t);
-    s.state = StepStateAt(timed, t);
-    record.samples.push_back(s);
-  }
-  return record;
-}
 
 int ExitCodeOf(ExecutionOutcome outcome, int signal) {
   switch (outcome) {
@@ -119,12 +94,7 @@ int RunExecute(ExecuteOptions o) {
   const Plan plan = ReadPlanForReplay(o.plan_path, false, std::cout);
   const DdArm arm = ReadArmFile(o.arm_path);
   if (plan.status != PlanStatus::kSolved) ThrowInvalidData(o.plan_path + ": status: the plan is not solved");
-  PlanTrajectory timed;
-  try {
-    timed = TimePlan(plan, EndEffectorLimits{}, arm);
-  } catch (const InputError& e) {
-    throw InputError(e.kind(), o.plan_path + ": " + e.what());
-  }
+  const PlanTrajectory timed = TimePlanOfFile(plan, o.plan_path, EndEffectorLimits{}, arm);
   if (!timed.ok) {
     std::cout << o.plan_path << ": not executable on " << arm.name << ": " << PrintableText(timed.reason) << '\n';
     return kExitNo;
@@ -136,7 +106,7 @@ int RunExecute(ExecuteOptions o) {
   o.run.torque_limit = arm.motors.torque_limit;
   o.run.torque_error = arm.motors.torque_error;
   if (o.dry_run) {
-    const ExecutionRecord record = DryRun(timed, o.run);
+    const ExecutionRecord record = PredictedExecution(timed, o.run);
     WriteOutputs(o, record, "");
     std::cout << o.plan_path << ": dry run: " << record.samples.size() << " set points over "
               << Fixed(timed.trajectory.duration(), 3) << " s at " << Fixed(o.run.rate_hz, 1)

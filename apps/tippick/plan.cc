@@ -60,12 +60,6 @@ struct PlanOptions {
   bool verbose = false;
 };
 
-void CheckCoefficient(const std::optional<double>& mu, const char* flag) {
-  if (mu && !(std::isfinite(*mu) && *mu >= 0.0)) {
-    ThrowInvalidData(std::string(flag) + " must be a finite coefficient >= 0");
-  }
-}
-
 // What the plan file will hold must be what its readers take (limits.h): refused
 // here, before planning, rather than written and then refused by every reader.
 // `mu_ground_from`, `mu_finger_from`: where each coefficient came from (a flag or the
@@ -163,9 +157,7 @@ int RunPlan(const PlanOptions& o) {
   if (o.mu_ground) {
     problem.mu_ground = *o.mu_ground;
   } else if (o.surface) {
-    const auto it = surfaces.find(*o.surface);
-    if (it == surfaces.end()) ThrowInvalidData("--surface: unknown surface '" + *o.surface + "'");
-    problem.mu_ground = it->second;
+    problem.mu_ground = SurfaceFriction(surfaces, *o.surface);
   } else {
     problem.mu_ground = object.mu_ground.value_or(kDefaultGroundFriction);
   }
@@ -249,6 +241,18 @@ int RunPlan(const PlanOptions& o) {
 }
 
 }  // namespace
+
+void CheckCoefficient(const std::optional<double>& mu, const char* flag) {
+  if (mu && !(std::isfinite(*mu) && *mu >= 0.0)) {
+    ThrowInvalidData(std::string(flag) + " must be a finite coefficient >= 0");
+  }
+}
+
+double SurfaceFriction(const SurfaceTable& surfaces, const std::string& name) {
+  const auto it = surfaces.find(name);
+  if (it == surfaces.end()) ThrowInvalidData("--surface: unknown surface '" + name + "'");
+  return it->second;
+}
 
 void RegisterPlan(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<PlanOptions>();

@@ -62,13 +62,7 @@ int RunTrajectory(const TrajectoryOptions& o) {
   std::optional<RobotCell> cell;
   if (o.cell_path) cell = ReadCellFile(*o.cell_path);
 
-  PlanTrajectory timed;
-  try {
-    timed = TimePlan(plan, o.limits, arm);
-  } catch (const InputError& e) {
-    // The library does not know the file; the user needs it in the message.
-    throw InputError(e.kind(), o.plan_path + ": " + e.what());
-  }
+  const PlanTrajectory timed = TimePlanOfFile(plan, o.plan_path, o.limits, arm);
   if (!timed.ok) {
     std::cout << o.plan_path << ": no trajectory: " << PrintableText(timed.reason) << '\n';
     return kExitNo;
@@ -120,6 +114,15 @@ int RunTrajectory(const TrajectoryOptions& o) {
 }
 
 }  // namespace
+
+PlanTrajectory TimePlanOfFile(const Plan& plan, const std::string& path, const EndEffectorLimits& limits,
+                              const std::optional<DdArm>& arm) {
+  try {
+    return TimePlan(plan, limits, arm);
+  } catch (const InputError& e) {
+    throw InputError(e.kind(), path + ": " + e.what());
+  }
+}
 
 void RegisterTrajectory(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<TrajectoryOptions>();

@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <deque>
@@ -14,7 +13,9 @@
 
 #include "simulated_motor.h"
 #include "tippick/errors.h"
+#include "tippick/hardware/clock.h"
 #include "tippick/hardware/iquart.h"
+#include "tippick/simulation/physics.h"
 
 namespace tippick {
 namespace {
@@ -23,10 +24,6 @@ constexpr double kLiftCheckPeriod = 0.01;  // s of simulated time between lift c
 constexpr double kLiftHeight = 0.005;      // m: the plan format's pick criterion
 constexpr double kLiftHoldTime = 1.0;      // s the criterion must hold
 constexpr double kMaxCatchUp = 0.05;       // s simulated per Exchange at most, so replies keep flowing
-
-double Seconds(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(t.time_since_epoch()).count();
-}
 
 double FaultNumber(const std::string& text, const std::string& flag, const std::string& kind, double lo, double hi) {
   std::size_t used = 0;
@@ -72,7 +69,7 @@ ArmSimFaults ParseArmSimFaults(const std::string& spec, const std::string& flag)
 struct ArmSim::Impl {
   explicit Impl(const ArmSimOptions& o)
       : options(o), scene(o.scene, o.settings), rng(o.seed),
-        motors{hw::SimulatedMotor(MotorSettings(o, 0)), hw::SimulatedMotor(MotorSettings(o, 1))} {
+        motors{hw::SimulatedMotor(MotorSettings(o)), hw::SimulatedMotor(MotorSettings(o))} {
     // The modules start holding the arm where it stands, as a controller left holding
     // by the last run does; the host takes over with its first set point.
     const Vec2 q0 = scene.MotorAngles();
@@ -80,13 +77,11 @@ struct ArmSim::Impl {
   }
 
   // Each motor's torque estimate carries a gain error fixed for the run.
-  hw::SimulatedMotorSettings MotorSettings(const ArmSimOptions& o, int m) {
+  hw::SimulatedMotorSettings MotorSettings(const ArmSimOptions& o) {
     hw::SimulatedMotorSettings s;
     s.torque_limit = o.torque_limit;
     std::uniform_real_distribution<double> error(-o.torque_error, o.torque_error);
-    const double draw = error(rng);
-    s.sensing_gain = 1.0 + draw;
-    (void)m;
+    s.sensing_gain = 1.0 + error(rng);
     return s;
   }
 
@@ -111,12 +106,9 @@ struct ArmSim::Impl {
 
   void CheckLift() {
     next_lift_check = scene.time() + kLiftCheckPeriod;
-    const Vec3 pose = scene.ObjectPose();
-    const double c = std::cos(pose.z()), s = std::sin(pose.z());
-    double lowest = INFINITY;
-    for (const Vec2& v : options.hull) lowest = std::min(lowest, pose.y() + s * v.x() + c * v.y());
-    report.max_lift_height = std::max(report.max_lift_height, lowest);
-    const bool up = lowest >= kLiftHeight && scene.Contacts().ground_contacts == 0;
+    const std::vector<Vec2>& polygon = options.scene.object.polygon;
+    report.max_lift_height = std::max(report.max_lift_height, LowestVertexHeight(polygon, scene.ObjectPose()));
+    const bool up = PickLifted(scene, polygon, kLiftHeight);
     lifted_for = up ? lifted_for + kLiftCheckPeriod : 0.0;
     if (lifted_for >= kLiftHoldTime - 1e-9) report.lifted = true;
   }
@@ -213,6 +205,39 @@ struct ArmSim::Impl {
   double lifted_for = 0.0;
 };
 
+// Each finger's centre offset from its plan point, in frame E (ArmSimOfPlan).
+std::array<Vec2, 2> FingerOffsets(const Plan& plan, double radius) {
+  std::array<Vec2, 2> offsets{Vec2::Zero(), Vec2::Zero()};
+  for (int i = 0; i < 2; ++i) {
+    const Body finger = i == 0 ? Body::kFinger1 : Body::kFinger2;
+    for (const Waypoint& w : plan.waypoints) {
+      const PlanContact* c = FindContact(w, finger);
+      if (!c) continue;
+      const Vec2 d = w.fingers[1] - w.fingers[0];
+      offsets[static_cast<std::size_t>(i)] = Rotate(-std::atan2(d.y(), d.x()), -radius * c->normal);
+      break;
+    }
+  }
+  return offsets;
+}
+
+ArmSimOptions ArmSimOfPlan(const Plan& plan, const PlanTrajectory& timed, const DdArm& arm) {
+  ArmSimOptions s;
+  s.scene = SceneOfPlan(plan);
+  s.scene.fingers.clear();
+  s.scene.finger_radius = kArmSimFingerRadius;
+  ArmSpec spec;
+  spec.arm = timed.arm;
+  spec.delta = plan.delta;
+  spec.q0 = timed.trajectory.Position(0.0);
+  spec.finger_offset_E = FingerOffsets(plan, kArmSimFingerRadius);
+  s.scene.arm = spec;
+  s.module_ids = {arm.motors.m1_module, arm.motors.m2_module};
+  s.torque_limit = arm.motors.torque_limit;
+  s.torque_error = arm.motors.torque_error;
+  return s;
+}
+
 ArmSim::ArmSim(const ArmSimOptions& options) : impl_(std::make_unique<Impl>(options)) {}
 ArmSim::~ArmSim() = default;
 
@@ -221,6 +246,7 @@ std::vector<std::uint8_t> ArmSim::Exchange(const std::vector<std::uint8_t>& rece
 }
 
 void ArmSim::Serve(int fd, const std::atomic<int>& stop) {
+  const Clock clock = SteadyClock();
   std::vector<std::uint8_t> buffer(4096);
   while (stop.load() == 0) {
     pollfd p{fd, POLLIN, 0};
@@ -232,7 +258,7 @@ void ArmSim::Serve(int fd, const std::atomic<int>& stop) {
     } else if (ready > 0) {
       ::usleep(1000);  // no reader on the other side (POLLHUP): wait for one
     }
-    const std::vector<std::uint8_t> out = Exchange(received, Seconds(std::chrono::steady_clock::now()));
+    const std::vector<std::uint8_t> out = Exchange(received, clock());
     std::size_t done = 0;
     while (done < out.size()) {
       const ssize_t n = ::write(fd, out.data() + done, out.size() - done);

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <thread>
 
+#include "tippick/hardware/clock.h"
 #include "tippick/hardware/device_error.h"
 
 namespace tippick {
@@ -32,6 +33,15 @@ struct Target {
   std::string state;
 };
 
+Target TargetAt(const PlanTrajectory& timed, double t) {
+  Target target;
+  target.q = timed.trajectory.Position(t);
+  target.tau = TorqueAt(timed, t);
+  target.step = StepAt(timed, t);
+  target.state = StepStateAt(timed, t);
+  return target;
+}
+
 class Run {
  public:
   Run(JointServo& servo, const PlanTrajectory& timed, const TrajectoryExecutionOptions& o,
@@ -51,7 +61,7 @@ class Run {
         clock_.sleep_until(t0 + t);
         if (Stopped()) return Finish();
         const bool holding = t > duration;
-        Target target = TargetAt(std::min(t, duration) * o_.speed);
+        Target target = TargetAt(timed_, std::min(t, duration) * o_.speed);
         if (holding) target.state = "hold", target.step = -1;
         if (!Tick(t, target)) return Finish();
         if (t >= duration + o_.hold_s) break;
@@ -84,15 +94,6 @@ class Run {
     record_.reason = "the arm stands at (" + Rad(r.q.x()) + ", " + Rad(r.q.y()) + "), the plan starts at (" +
                      Rad(q0.x()) + ", " + Rad(q0.y()) + "): move it to the plan's first pose first";
     return false;
-  }
-
-  Target TargetAt(double t) const {
-    Target target;
-    target.q = timed_.trajectory.Position(t);
-    target.tau = TorqueAt(timed_, t);
-    target.step = StepAt(timed_, t);
-    target.state = StepStateAt(timed_, t);
-    return target;
   }
 
   // One command and the guards on its reading; false when the run must end.
@@ -171,13 +172,30 @@ std::string StepStateAt(const PlanTrajectory& timed, double t) {
   return ToString(timed.step_kinds[static_cast<std::size_t>(step)]);
 }
 
+ExecutionRecord PredictedExecution(const PlanTrajectory& timed, const TrajectoryExecutionOptions& options) {
+  ExecutionRecord record;
+  record.torque_limit = options.torque_limit;
+  for (double t : SampleTimes(timed.trajectory.duration(), options.rate_hz)) {
+    const Target target = TargetAt(timed, t);
+    ExecutionSample s;
+    s.t = t;
+    s.state = target.state;
+    s.step = target.step;
+    s.q_set = s.q_measured = target.q;
+    s.omega_measured = timed.trajectory.Velocity(t);
+    s.tau_predicted = s.tau_measured = target.tau;
+    record.samples.push_back(s);
+  }
+  return record;
+}
+
 ExecutionClock SteadyExecutionClock() {
-  using Clock = std::chrono::steady_clock;
-  const Clock::time_point origin = Clock::now();
+  // SteadyClock's seconds are std::chrono::steady_clock's since its epoch.
+  using Steady = std::chrono::steady_clock;
   ExecutionClock clock;
-  clock.now = [origin] { return std::chrono::duration<double>(Clock::now() - origin).count(); };
-  clock.sleep_until = [origin](double t) {
-    std::this_thread::sleep_until(origin + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t)));
+  clock.now = SteadyClock();
+  clock.sleep_until = [](double t) {
+    std::this_thread::sleep_until(Steady::time_point(std::chrono::duration_cast<Steady::duration>(std::chrono::duration<double>(t))));
   };
   return clock;
 }

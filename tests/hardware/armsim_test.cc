@@ -97,24 +97,8 @@ constexpr int kM1 = 5, kM2 = 9;  // module ids other than the defaults, to see t
 // object at the plan's first pose, the arm where the trajectory starts.
 ArmSimOptions FromBundledPlan(const std::string& faults) {
   const testing::ArmPlan& p = testing::BundledArmPlan();
-  ArmSimOptions s;
-  s.scene.object.polygon = p.plan.polygon;
-  s.scene.object.com = p.plan.com;
-  s.scene.object.mass = p.plan.mass;
-  s.scene.object.pose = p.plan.waypoints.front().object_pose;
-  s.scene.mu_ground = p.plan.mu_ground;
-  s.scene.mu_finger = p.plan.mu_finger;
-  s.scene.finger_radius = 0.001;
-  ArmSpec arm;
-  arm.arm = p.timed.arm;
-  arm.delta = p.plan.delta;
-  arm.q0 = p.timed.trajectory.Position(0.0);
-  s.scene.arm = arm;
-  s.scene.fingers.clear();
-  s.hull = s.scene.object.polygon;
+  ArmSimOptions s = ArmSimOfPlan(p.plan, p.timed, p.arm);
   s.module_ids = {kM1, kM2};
-  s.torque_limit = p.arm.motors.torque_limit;
-  s.torque_error = p.arm.motors.torque_error;
   s.seed = 7;
   s.faults = ParseArmSimFaults(faults, "--fault");
   return s;

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "tippick/simulation/physics_scene.h"
+#include "tippick/trajectory/trajectory.h"
 
 namespace tippick {
 
@@ -32,7 +33,6 @@ ArmSimFaults ParseArmSimFaults(const std::string& spec, const std::string& flag)
 struct ArmSimOptions {
   SceneSpec scene;                    ///< with its arm (SceneSpec::arm)
   SimulationSettings settings;
-  std::vector<Vec2> hull;             ///< the object's vertices, body frame (for the lift criterion)
   std::array<int, 2> module_ids{0, 1};  ///< IQUART module ids of M1 and M2
   double torque_limit = 0.5;          ///< N m, each motor
   double torque_error = 0.2;          ///< the estimate's gain error is drawn from [-e, e] per motor
@@ -41,10 +41,24 @@ struct ArmSimOptions {
   ArmSimFaults faults;
 };
 
+/// m: the radius of armsim's fingers (see ArmSimOfPlan).
+inline constexpr double kArmSimFingerRadius = 0.001;
+
+/// The simulated arm for a solved plan timed for `arm` (`timed`, joint space): the
+/// replay's scene of the plan (simulation/physics.h, SceneOfPlan) with the arm (base
+/// placed, at the trajectory's first angles) carrying the fingers, the arm file's module
+/// ids, torque limit and torque error. The plans' fingers are points on the contacts; a
+/// finger of radius r fixed on the end-effector must have its centre r off the contact,
+/// along the face's outward normal. Each finger's offset is taken, in frame E, at the
+/// first waypoint where it touches; it stays right through tips (object and
+/// end-effector turn together) and is off by r times the angle a regrasp rolls the face
+/// under a finger, which thin fingers (kArmSimFingerRadius) keep small.
+ArmSimOptions ArmSimOfPlan(const Plan& plan, const PlanTrajectory& timed, const DdArm& arm);
+
 /// What `armsim` writes when it stops (docs/spec/cli.md, "armsim report").
 struct ArmSimReport {
   Vec3 object_pose = Vec3::Zero();    ///< x, y, theta at the end
-  bool lifted = false;                ///< the pick criterion held for 1 s of simulated time at some point
+  bool lifted = false;                ///< the pick criterion (PickLifted) held for 1 s of simulated time at some point
   std::array<double, 2> max_torque_nm{0.0, 0.0};  ///< largest |torque| the controllers were asked, per motor
   std::array<double, 2> max_torque_time_s{0.0, 0.0};  ///< simulated time it was asked, s
   std::uint64_t good_packets = 0;     ///< frames received with a valid CRC

@@ -50,6 +50,10 @@ struct TrajectoryExecutionOptions {
 /// the log's state column writes it.
 std::string StepStateAt(const PlanTrajectory& timed, double t);
 
+/// The run a servo that follows `timed` exactly would log, at options.rate_hz (the
+/// trajectory's samples, no hold): what `execute --dry-run` writes.
+ExecutionRecord PredictedExecution(const PlanTrajectory& timed, const TrajectoryExecutionOptions& options);
+
 /// Sleeps until a monotonic time (s) and reads it; tests give a simulated clock.
 struct ExecutionClock {
   std::function<double()> now;            ///< s, monotonic
